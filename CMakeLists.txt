@@ -1,0 +1,40 @@
+cmake_minimum_required(VERSION 3.25)
+project(openpost
+  VERSION 0.1.0
+  DESCRIPTION "OpenPOST: an open C++20 implementation of the Program to Optimize Simulated Trajectories"
+  LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(OPENPOST_BUILD_TESTS "Build the test suite" ON)
+option(OPENPOST_BUILD_BENCH "Build the Google Benchmark programs" ON)
+set(OPENPOST_REFDATA_DIR "${CMAKE_SOURCE_DIR}/../shared/refdata" CACHE PATH
+    "Reference data written by others (NESC check cases, benchmark data); read by validation tests")
+option(OPENPOST_REQUIRE_REFDATA "Fail (instead of skipping loudly) when reference data is absent"
+       "$ENV{CI}")
+
+# Dependencies: Debian packages only (README lists the apt-get line).
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+include(cmake/Warnings.cmake)
+include(cmake/Domains.cmake)
+
+add_subdirectory(src)
+
+if(OPENPOST_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+
+if(OPENPOST_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,69 @@
+# The domain graph: the single source of truth for which domain may use which (STYLE.md P1).
+# Each entry is "<domain>: <domains it may use directly>". Domains not yet built are listed so
+# that the plan is visible; `openpost_add_domain()` refuses a link the table does not allow, and
+# tools/check_includes.cmake fails the test suite on an #include that crosses a forbidden edge.
+set(OPENPOST_DOMAIN_GRAPH
+  "core:"
+  "math: core"
+  "integrators: core math"
+  "planet: core math"
+  "atmosphere: core math"
+  "vehicle: core math"
+  "guidance: core math"
+  "events: core math"
+  "dynamics: core math planet atmosphere vehicle guidance"
+  "sim: core math integrators planet atmosphere vehicle guidance events dynamics"
+  "optimize: core math sim"
+  "montecarlo: core math sim"
+  "input: core math"
+  "output: core math"
+  "app: core math integrators planet atmosphere vehicle guidance events dynamics sim optimize montecarlo input output"
+)
+
+# Allowed direct dependencies of DOMAIN, into OUT_VAR.
+function(openpost_allowed_deps domain out_var)
+  foreach(entry IN LISTS OPENPOST_DOMAIN_GRAPH)
+    string(REGEX MATCH "^([a-z]+):(.*)$" _ "${entry}")
+    if(CMAKE_MATCH_1 STREQUAL domain)
+      string(STRIP "${CMAKE_MATCH_2}" deps)
+      separate_arguments(deps UNIX_COMMAND "${deps}")
+      set(${out_var} "${deps}" PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "openpost: domain '${domain}' is not in OPENPOST_DOMAIN_GRAPH (cmake/Domains.cmake)")
+endfunction()
+
+# openpost_add_domain(<domain> SOURCES <files...> [DEPENDS <domains...>] [LIBS <external targets...>])
+# Creates the library target openpost_<domain> with public headers in
+# src/<domain>/include/openpost/<domain>/. A target sees only the headers of the domains it links,
+# so a forbidden #include fails to compile as well as failing the include-graph test.
+function(openpost_add_domain domain)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPENDS;LIBS" ${ARGN})
+  openpost_allowed_deps(${domain} allowed)
+  foreach(dep IN LISTS ARG_DEPENDS)
+    if(NOT dep IN_LIST allowed)
+      message(FATAL_ERROR "openpost: domain '${domain}' may not depend on '${dep}' "
+                          "(allowed: ${allowed}); see cmake/Domains.cmake and docs/architecture.md")
+    endif()
+  endforeach()
+  if(ARG_SOURCES)
+    add_library(openpost_${domain} STATIC ${ARG_SOURCES})
+    set(scope PUBLIC)
+  else()
+    add_library(openpost_${domain} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  add_library(openpost::${domain} ALIAS openpost_${domain})
+  target_include_directories(openpost_${domain} ${scope}
+    ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  list(TRANSFORM ARG_DEPENDS PREPEND "openpost_" OUTPUT_VARIABLE dep_targets)
+  target_link_libraries(openpost_${domain} ${scope} ${dep_targets} ${ARG_LIBS})
+  if(ARG_SOURCES)
+    target_link_libraries(openpost_${domain} PRIVATE openpost_warnings)
+  endif()
+endfunction()
+
+# The graph as a file, one "domain: deps" per line, for tools/check_includes.cmake.
+list(JOIN OPENPOST_DOMAIN_GRAPH "\n" _openpost_graph_text)
+file(WRITE "${CMAKE_BINARY_DIR}/domain_graph.txt" "${_openpost_graph_text}\n")

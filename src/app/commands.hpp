@@ -1,0 +1,22 @@
+#pragma once
+// The subcommands of `openpost` (DECK.md section 5). Each returns the process exit status.
+
+#include <optional>
+#include <string>
+
+namespace openpost::app {
+
+// Exit statuses of DECK.md section 5.
+enum ExitStatus : int {
+  kExitDone = 0,
+  kExitUsage = 1,          // bad command line (not a DECK.md status: nothing was read)
+  kExitDeckError = 2,      // deck error, nothing run; also: command not yet available
+  kExitNotConverged = 3,
+  kExitAborted = 4,
+};
+
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir);
+int check_command(const std::string& deck_path);
+int vars_command(const std::optional<std::string>& word);
+
+}  // namespace openpost::app

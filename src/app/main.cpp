@@ -1,0 +1,43 @@
+// openpost: the command line of DECK.md section 5.
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+#include "commands.hpp"
+#include "openpost/app/version.hpp"
+
+int main(int argc, char** argv) {
+  namespace app = openpost::app;
+  CLI::App cli{"OpenPOST: simulate and optimize point-mass trajectories (a modern POST)", "openpost"};
+  cli.set_version_flag("--version", std::string("openpost ") + app::kVersion);
+  cli.require_subcommand(1);
+
+  std::string deck;
+  std::optional<std::string> out_dir;
+  auto* run = cli.add_subcommand("run", "simulate, target or optimize as the deck says");
+  run->add_option("DECK", deck, "the input deck (*.deck)")->required();
+  run->add_option("-o,--output", out_dir, "output folder (default: a folder named after the deck, beside it)");
+
+  auto* check = cli.add_subcommand("check", "read and validate a deck only");
+  check->add_option("DECK", deck, "the input deck (*.deck)")->required();
+
+  std::optional<std::string> word;
+  auto* vars = cli.add_subcommand("vars", "the variable dictionary: name, unit, meaning");
+  vars->add_option("WORD", word, "show only variables whose name or meaning contains WORD");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::Success& e) {  // --help, --version
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    cli.exit(e);  // prints what was wrong and the usage
+    return app::kExitUsage;
+  }
+
+  if (run->parsed()) return app::run_command(deck, out_dir);
+  if (check->parsed()) return app::check_command(deck);
+  if (vars->parsed()) return app::vars_command(word);
+  return app::kExitUsage;
+}

@@ -1,0 +1,94 @@
+#include "openpost/math/frames.hpp"
+
+#include <cmath>
+
+namespace openpost::math {
+
+Mat3 elementary_rotation(Axis axis, double angle_rad) {
+  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
+  Mat3 C;
+  switch (axis) {
+    case Axis::x: C << 1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c; break;
+    case Axis::y: C << c, 0.0, -s, 0.0, 1.0, 0.0, s, 0.0, c; break;
+    case Axis::z: C << c, s, 0.0, -s, c, 0.0, 0.0, 0.0, 1.0; break;
+  }
+  return C;
+}
+
+Mat3 make_C_LI(double launch_lat_rad, double launch_inertial_lon_rad, double launch_azimuth_rad) {
+  const double sp = std::sin(launch_lat_rad), cp = std::cos(launch_lat_rad);
+  const double st = std::sin(launch_inertial_lon_rad), ct = std::cos(launch_inertial_lon_rad);
+  const double sa = std::sin(launch_azimuth_rad), ca = std::cos(launch_azimuth_rad);
+  Mat3 C;  // Eq. III-2
+  C << cp * ct, cp * st, sp,
+       sp * ct * sa - ca * st, ca * ct + sa * sp * st, -sa * cp,
+       -sa * st - ca * sp * ct, sa * ct - ca * sp * st, ca * cp;
+  return C;
+}
+
+Mat3 make_C_BL(const InertialEulerAngles& angles) {
+  const double sf = std::sin(angles.roll_rad), cf = std::cos(angles.roll_rad);
+  const double sy = std::sin(angles.yaw_rad), cy = std::cos(angles.yaw_rad);
+  const double sq = std::sin(angles.pitch_rad), cq = std::cos(angles.pitch_rad);
+  Mat3 C;  // Eq. III-5
+  C << cq * cy, cq * sy * cf + sq * sf, cq * sy * sf - sq * cf,
+       -sy, cy * cf, cy * sf,
+       sq * cy, sq * sy * cf - cq * sf, sq * sy * sf + cq * cf;
+  return C;
+}
+
+Mat3 make_C_GI(double geocentric_lat_rad, double inertial_lon_rad) {
+  const double sp = std::sin(geocentric_lat_rad), cp = std::cos(geocentric_lat_rad);
+  const double st = std::sin(inertial_lon_rad), ct = std::cos(inertial_lon_rad);
+  Mat3 C;  // Eq. III-6
+  C << -sp * ct, -sp * st, cp,
+       -st, ct, 0.0,
+       -cp * ct, -cp * st, -sp;
+  return C;
+}
+
+Mat3 make_C_BG(const RelativeEulerAngles& angles) {
+  const double sy = std::sin(angles.yaw_rad), cy = std::cos(angles.yaw_rad);
+  const double sq = std::sin(angles.pitch_rad), cq = std::cos(angles.pitch_rad);
+  const double sf = std::sin(angles.roll_rad), cf = std::cos(angles.roll_rad);
+  Mat3 C;  // Eq. III-7
+  C << cq * cy, cq * sy, -sq,
+       sf * sq * cy - cf * sy, sf * sq * sy + cf * cy, sf * cq,
+       cf * sq * cy + sf * sy, cf * sq * sy - sf * cy, cf * cq;
+  return C;
+}
+
+Mat3 make_C_AG(double azimuth_rad, double flight_path_angle_rad) {
+  const double sa = std::sin(azimuth_rad), ca = std::cos(azimuth_rad);
+  const double sg = std::sin(flight_path_angle_rad), cg = std::cos(flight_path_angle_rad);
+  Mat3 C;  // Eq. III-8
+  C << cg * ca, cg * sa, -sg,
+       -sa, ca, 0.0,
+       sg * ca, sg * sa, cg;
+  return C;
+}
+
+Mat3 make_C_BA(const AerodynamicAngles& angles) {
+  const double ss = std::sin(angles.bank_rad), cs = std::cos(angles.bank_rad);
+  const double sb = std::sin(angles.sideslip_rad), cb = std::cos(angles.sideslip_rad);
+  const double sa = std::sin(angles.attack_rad), ca = std::cos(angles.attack_rad);
+  Mat3 C;  // Eq. III-9
+  C << ca * cb, -ca * sb * cs + sa * ss, -ca * sb * ss - sa * cs,
+       sb, cb * cs, cb * ss,
+       sa * cb, -sa * sb * cs - ca * ss, -sa * sb * ss + ca * cs;
+  return C;
+}
+
+Mat3 make_C_EI(double planet_rate_rad_s, double time_s) {
+  return elementary_rotation(Axis::z, planet_rate_rad_s * time_s);  // Eq. III-10
+}
+
+Mat3 make_C_BR() {
+  return Eigen::Vector3d(-1.0, 1.0, -1.0).asDiagonal();  // Eq. III-11
+}
+
+Mat3 make_C_MI(double theta_rad) {
+  return elementary_rotation(Axis::z, theta_rad);  // Eq. III-12
+}
+
+}  // namespace openpost::math

@@ -1,0 +1,2 @@
+// Fixture for the include-graph check: core using only itself is allowed.
+#include "openpost/core/units.hpp"

@@ -1,0 +1,5 @@
+openpost_add_unit_tests(core
+  diagnostic_test.cpp
+  nearest_name_test.cpp
+  units_test.cpp
+)

@@ -1,0 +1,71 @@
+# Include-graph check (STYLE.md P1): every `#include "openpost/<domain>/..."` in src/<folder>/
+# must name the folder's own domain or one the domain graph allows it to use; and
+# docs/architecture.md must show the same graph. Run as:
+#   cmake -DSOURCE_DIR=<root with src/> -DGRAPH_FILE=<one "domain: deps" per line>
+#         [-DDOC_FILE=<docs/architecture.md>] -P check_includes.cmake
+# Exits non-zero, naming file:line and the edge, on any violation.
+
+cmake_minimum_required(VERSION 3.25)
+
+foreach(var SOURCE_DIR GRAPH_FILE)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "check_includes: ${var} not given")
+  endif()
+endforeach()
+
+file(STRINGS "${GRAPH_FILE}" graph_lines)
+set(domains "")
+foreach(line IN LISTS graph_lines)
+  if(line MATCHES "^([a-z]+):(.*)$")
+    set(d "${CMAKE_MATCH_1}")
+    string(STRIP "${CMAKE_MATCH_2}" deps)
+    separate_arguments(deps UNIX_COMMAND "${deps}")
+    set(allowed_${d} ${d} ${deps})
+    list(APPEND domains ${d})
+  endif()
+endforeach()
+
+set(violations "")
+file(GLOB folders LIST_DIRECTORIES true RELATIVE "${SOURCE_DIR}/src" "${SOURCE_DIR}/src/*")
+foreach(folder IN LISTS folders)
+  if(NOT IS_DIRECTORY "${SOURCE_DIR}/src/${folder}")
+    continue()
+  endif()
+  if(NOT folder IN_LIST domains)
+    list(APPEND violations "src/${folder}/: folder is not a domain of the graph (cmake/Domains.cmake)")
+    continue()
+  endif()
+  file(GLOB_RECURSE files "${SOURCE_DIR}/src/${folder}/*.hpp" "${SOURCE_DIR}/src/${folder}/*.cpp"
+                          "${SOURCE_DIR}/src/${folder}/*.in")
+  foreach(f IN LISTS files)
+    file(STRINGS "${f}" lines)
+    set(n 0)
+    foreach(l IN LISTS lines)
+      math(EXPR n "${n} + 1")
+      if(l MATCHES "^[ \t]*#[ \t]*include[ \t]*[<\"]openpost/([a-z_]+)/")
+        set(target "${CMAKE_MATCH_1}")
+        if(NOT target IN_LIST allowed_${folder})
+          file(RELATIVE_PATH rel "${SOURCE_DIR}" "${f}")
+          list(APPEND violations "${rel}:${n}: forbidden include: ${folder} -> ${target}")
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+
+if(DEFINED DOC_FILE)
+  file(READ "${DOC_FILE}" doc)
+  foreach(line IN LISTS graph_lines)
+    string(FIND "${doc}" "\n${line}\n" at)
+    if(at EQUAL -1)
+      list(APPEND violations "${DOC_FILE}: the domain graph shown does not have the line '${line}'")
+    endif()
+  endforeach()
+endif()
+
+if(violations)
+  list(JOIN violations "\n  " text)
+  message(FATAL_ERROR "include-graph check failed:\n  ${text}")
+endif()
+list(LENGTH domains count)
+message(STATUS "include-graph check: ${count} domains, no forbidden edge")
