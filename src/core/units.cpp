@@ -21,7 +21,7 @@ struct DeckUnits {
   Unit english;
 };
 
-constexpr std::array<DeckUnits, 20> kDeckUnits = {{
+constexpr std::array<DeckUnits, kDimensionCount> kDeckUnits = {{
     {D::dimensionless, "dimensionless", {"", D::dimensionless, 1.0}, {"", D::dimensionless, 1.0}},
     {D::length, "length", {"m", D::length, 1.0}, {"ft", D::length, ft}},
     {D::area, "area", {"m^2", D::area, 1.0}, {"ft^2", D::area, ft2}},
@@ -44,6 +44,9 @@ constexpr std::array<DeckUnits, 20> kDeckUnits = {{
     {D::moment_of_inertia, "moment of inertia", {"kg*m^2", D::moment_of_inertia, 1.0},
      {"slug*ft^2", D::moment_of_inertia, kSlug_kg * ft2}},
     {D::torque, "torque", {"N*m", D::torque, 1.0}, {"ft*lbf", D::torque, ft * kPoundForce_N}},
+    {D::specific_angular_momentum, "specific angular momentum", {"m^2/s", D::specific_angular_momentum, 1.0},
+     {"ft^2/s", D::specific_angular_momentum, ft2}},
+    {D::force_rate, "force rate", {"N/s", D::force_rate, 1.0}, {"lbf/s", D::force_rate, kPoundForce_N}},
 }};
 
 // Named units beyond the deck units: accepted where a value states its unit.

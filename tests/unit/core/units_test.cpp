@@ -43,7 +43,7 @@ TEST(Units, AnglesAreDegreesInBothSystems) {
 }
 
 TEST(Units, MetricIsSi) {
-  for (int i = 0; i <= static_cast<int>(Dimension::torque); ++i) {
+  for (std::size_t i = 0; i < kDimensionCount; ++i) {
     const auto d = static_cast<Dimension>(i);
     if (d == Dimension::angle || d == Dimension::angular_rate) continue;
     EXPECT_EQ(to_si(3.25, d, UnitSystem::metric), 3.25) << dimension_name(d);
@@ -51,7 +51,7 @@ TEST(Units, MetricIsSi) {
 }
 
 TEST(Units, RoundTripsEveryDimension) {
-  for (int i = 0; i <= static_cast<int>(Dimension::torque); ++i) {
+  for (std::size_t i = 0; i < kDimensionCount; ++i) {
     const auto d = static_cast<Dimension>(i);
     for (UnitSystem s : {UnitSystem::metric, UnitSystem::english})
       for (double v : {-12345.678, 1e-9, 0.1, 30000.0}) {

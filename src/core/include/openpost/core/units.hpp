@@ -6,6 +6,7 @@
 // every dimensional input is converted once at the boundary, and outputs go back in the deck's
 // units. Further named units (n mi, km, psi, lbm, ...) can be given explicitly.
 
+#include <cstddef>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -36,7 +37,12 @@ enum class Dimension {
   specific_energy,          // m^2/s^2 | ft^2/s^2
   moment_of_inertia,        // kg m^2 | slug ft^2
   torque,                   // N m | ft lbf
+  specific_angular_momentum,  // m^2/s | ft^2/s
+  force_rate,               // N/s | lbf/s (POST's weight flow, WDOT)
 };
+
+// The number of dimensions (the last enumerator + 1).
+inline constexpr std::size_t kDimensionCount = static_cast<std::size_t>(Dimension::force_rate) + 1;
 
 struct Unit {
   std::string_view symbol;  // as printed in CSV headers: "ft/s", "lbf/ft^2"

@@ -1,0 +1,17 @@
+# Google Benchmark programs; run them from a release build: build/release/bench/openpost_bench_<name>
+# openpost_add_bench(<name> <sources...> [DEPENDS <domains...>]): links openpost_<domain> for each
+# domain named (default: math).
+function(openpost_add_bench name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  if(NOT ARG_DEPENDS)
+    set(ARG_DEPENDS math)
+  endif()
+  list(TRANSFORM ARG_DEPENDS PREPEND "openpost_")
+  add_executable(openpost_bench_${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(openpost_bench_${name} PRIVATE ${ARG_DEPENDS} openpost_warnings benchmark::benchmark_main)
+endfunction()
+
+openpost_add_bench(math
+  frames_bench.cpp
+  table_bench.cpp
+)

@@ -1,0 +1,139 @@
+#pragma once
+// Tables of one, two or three arguments (STYLE.md P9; deck $TABLE, DECK.md section 3).
+//
+// Table<N> holds validated breakpoints per argument and values with the first argument varying
+// fastest. Every N shares one evaluation path: for each argument, pick a stencil of breakpoints
+// (2 for linear, up to 4 for cubic) and their Lagrange weights; the value is the tensor-product
+// sum of weights times table values, taken in difference form (value of the largest weight plus
+// weighted differences) so that constant data comes back exactly constant. Evaluation allocates nothing, makes no virtual calls, finds
+// intervals by binary search, and is safe from several threads at once on one table.
+//
+//   Diagnostics diags;
+//   auto cd = make_table<1>(spec, diags);          // all problems go to diags
+//   double value = cd->evaluate({mach});           // table value x MULT constant
+
+#include <array>
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "openpost/core/diagnostic.hpp"
+#include "openpost/math/table_spec.hpp"
+
+namespace openpost::math {
+
+template <std::size_t N>
+class Table;
+
+// Validates `spec` as a table of N arguments, appending every problem found to `out` (each names
+// the table, the axis X/Y/Z, the 1-based index and the offending value). True if it is valid.
+bool check_table_spec(const TableSpec& spec, std::size_t argument_count, Diagnostics& out);
+
+// Builds the table, or appends all problems to `out` and returns nothing.
+template <std::size_t N>
+[[nodiscard]] std::optional<Table<N>> make_table(const TableSpec& spec, Diagnostics& out);
+
+namespace detail {
+// A counter that `const` evaluation may bump from several threads. Copies take the current
+// count, so a copied table carries its history; relaxed order suffices for a pure tally.
+class ClampCounter {
+ public:
+  ClampCounter() = default;
+  ClampCounter(const ClampCounter& other) : count_(other.value()) {}
+  ClampCounter& operator=(const ClampCounter& other) {
+    count_.store(other.value(), std::memory_order_relaxed);
+    return *this;
+  }
+
+  void increment() const { count_.fetch_add(1, std::memory_order_relaxed); }
+  [[nodiscard]] std::uint64_t value() const { return count_.load(std::memory_order_relaxed); }
+
+ private:
+  mutable std::atomic<std::uint64_t> count_{0};
+};
+}  // namespace detail
+
+template <std::size_t N>
+class Table {
+  static_assert(N >= 1 && N <= 3, "a table takes 1 to 3 arguments");
+
+ public:
+  using Arguments = std::array<double, N>;
+
+  // Throwing convenience for tests and tables built in code: throws DiagnosticError carrying the
+  // first problem found (make_table reports them all).
+  [[nodiscard]] static Table from_spec(const TableSpec& spec);
+
+  // The raw table value at `args` (argument i in the units of breakpoints i), no multiplier.
+  // Throws DiagnosticError only under OutOfRange::error, for an argument outside its breakpoints.
+  [[nodiscard]] double interpolate(const Arguments& args) const;
+
+  // The table value times the multiplier: multiplier().constant and, when multiplier().variable
+  // is set, the value of that variable, which the caller supplies (resolved at validation time).
+  [[nodiscard]] double evaluate(const Arguments& args, double multiplier_variable_value = 1.0) const {
+    return interpolate(args) * multiplier_.constant * multiplier_variable_value;
+  }
+
+  // Evaluations that clamped at least one argument, under OutOfRange::clamp_count (else 0).
+  [[nodiscard]] std::uint64_t clamp_count() const { return clamp_counter_.value(); }
+
+  [[nodiscard]] const std::string& name() const { return name_; }
+  [[nodiscard]] const std::string& argument_name(std::size_t axis) const { return argument_names_.at(axis); }
+  [[nodiscard]] std::span<const double> breakpoints(std::size_t axis) const { return breakpoints_.at(axis); }
+  [[nodiscard]] std::span<const double> values() const { return values_; }
+  [[nodiscard]] Interpolation interpolation() const { return interpolation_; }
+  [[nodiscard]] OutOfRange outside() const { return outside_; }
+  [[nodiscard]] const TableMultiplier& multiplier() const { return multiplier_; }
+
+ private:
+  // The breakpoints of one argument that take part in an evaluation, and their weights.
+  struct AxisStencil {
+    std::size_t first = 0;  // index of the first breakpoint used
+    std::size_t count = 1;  // 1 to 4
+    std::size_t reference = 0;  // the stencil entry of largest weight
+    std::array<double, 4> weights{1.0, 0.0, 0.0, 0.0};
+  };
+
+  explicit Table(const TableSpec& valid_spec);  // `valid_spec` has passed check_table_spec
+  friend std::optional<Table> make_table<N>(const TableSpec& spec, Diagnostics& out);
+
+  [[nodiscard]] AxisStencil stencil(std::size_t axis, double x, bool& clamped) const;
+  template <std::size_t Axis>
+  [[nodiscard]] double contract(const std::array<AxisStencil, N>& stencils, std::size_t offset) const;
+  [[noreturn]] void throw_out_of_range(std::size_t axis, double x) const;
+
+  std::string name_;
+  std::array<std::string, N> argument_names_;
+  std::array<std::vector<double>, N> breakpoints_;
+  std::vector<double> values_;
+  std::array<std::size_t, N> strides_{};  // values_ index step per argument: 1, nx, nx*ny
+  Interpolation interpolation_ = Interpolation::linear;
+  OutOfRange outside_ = OutOfRange::clamp;
+  TableMultiplier multiplier_;
+  SourceLoc loc_;
+  detail::ClampCounter clamp_counter_;
+};
+
+using Table1D = Table<1>;
+using Table2D = Table<2>;
+using Table3D = Table<3>;
+
+// A table whose argument count is known only from its spec (the deck's ARGS).
+using AnyTable = std::variant<Table1D, Table2D, Table3D>;
+
+// Builds a Table1D/2D/3D according to the number of breakpoint lists in `spec`.
+[[nodiscard]] std::optional<AnyTable> make_any_table(const TableSpec& spec, Diagnostics& out);
+
+extern template class Table<1>;
+extern template class Table<2>;
+extern template class Table<3>;
+extern template std::optional<Table<1>> make_table<1>(const TableSpec&, Diagnostics&);
+extern template std::optional<Table<2>> make_table<2>(const TableSpec&, Diagnostics&);
+extern template std::optional<Table<3>> make_table<3>(const TableSpec&, Diagnostics&);
+
+}  // namespace openpost::math

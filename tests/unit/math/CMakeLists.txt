@@ -1,0 +1,8 @@
+openpost_add_unit_tests(math
+  # frames and attitude
+  frames_test.cpp
+  quaternion_test.cpp
+  angle_extraction_test.cpp
+  # tables
+  table_test.cpp
+)
