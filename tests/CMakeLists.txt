@@ -8,4 +8,6 @@ endfunction()
 
 add_subdirectory(unit/core)
 add_subdirectory(unit/math)
+add_subdirectory(unit/input)
 add_subdirectory(tools)
+add_subdirectory(fuzz)

@@ -2,46 +2,66 @@
 
 #include <fmt/format.h>
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <fstream>
 #include <string_view>
+
+#include "deck_summary.hpp"
+#include "openpost/core/diagnostic.hpp"
+#include "openpost/core/nearest_name.hpp"
+#include "openpost/core/text.hpp"
+#include "openpost/core/variables.hpp"
+#include "openpost/input/deck_reader.hpp"
 
 namespace openpost::app {
 
 namespace {
-// Until the capability exists the command says so and exits with status 2, writing nothing.
-int not_yet_available(std::string_view command, std::string_view needs) {
-  fmt::print(stderr,
-             "openpost {}: not yet available in this version: it needs {}.\n"
-             "Nothing was read or written.\n",
-             command, needs);
-  return kExitDeckError;
+
+// Reads and validates the deck, printing every diagnostic and a count; nullopt on any error.
+std::optional<input::Deck> read_and_report(const std::string& deck_path) {
+  Diagnostics diagnostics;
+  std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics);
+  for (const Diagnostic& d : diagnostics.items()) fmt::print(stderr, "{}\n", format_diagnostic(d));
+  const std::size_t errors = diagnostics.error_count();
+  const std::size_t warnings = diagnostics.items().size() - errors;
+  if (errors > 0)
+    fmt::print(stderr, "{}: {} error(s), {} warning(s): nothing was run, nothing was written.\n", deck_path, errors,
+               warnings);
+  else if (warnings > 0)
+    fmt::print(stderr, "{}: {} warning(s).\n", deck_path, warnings);
+  return deck;
 }
 
-// A deck that cannot be opened is a deck error (status 2), reported with the system's reason.
-bool deck_is_readable(const std::string& deck_path) {
-  std::ifstream in(deck_path);
-  if (in) return true;
-  fmt::print(stderr, "{}: error: cannot open the deck: {} [DECK_UNREADABLE]\n", deck_path,
-             std::strerror(errno));
-  return false;
-}
 }  // namespace
 
 int run_command(const std::string& deck_path, const std::optional<std::string>& /*out_dir*/) {
-  if (!deck_is_readable(deck_path)) return kExitDeckError;
-  return not_yet_available("run", "the deck reader and the trajectory simulator");
+  if (!read_and_report(deck_path)) return kExitDeckError;
+  fmt::print(stderr,
+             "openpost run: the deck is valid, but the trajectory simulator is not yet available in this version.\n"
+             "Nothing was run or written.\n");
+  return kExitDeckError;
 }
 
 int check_command(const std::string& deck_path) {
-  if (!deck_is_readable(deck_path)) return kExitDeckError;
-  return not_yet_available("check", "the deck reader and validator");
+  const std::optional<input::Deck> deck = read_and_report(deck_path);
+  if (!deck) return kExitDeckError;
+  fmt::print("{}", summarize(*deck));
+  return kExitDone;
 }
 
-int vars_command(const std::optional<std::string>& /*word*/) {
-  return not_yet_available("vars", "the variable dictionary");
+int vars_command(const std::optional<std::string>& word) {
+  const std::string filter = word ? to_upper(*word) : std::string();
+  std::vector<const VariableInfo*> shown;
+  for (const VariableInfo& v : all_variables())
+    if (filter.empty() || to_upper(v.name).find(filter) != std::string::npos ||
+        to_upper(v.meaning).find(filter) != std::string::npos || to_upper(v.category).find(filter) != std::string::npos)
+      shown.push_back(&v);
+  if (shown.empty()) {
+    const auto near = nearest_name(filter, variable_names());
+    fmt::print(stderr, "no variable matches '{}'{}\n", *word, near ? fmt::format("; did you mean '{}'?", *near) : "");
+    return kExitUsage;
+  }
+  fmt::print("{}", format_variable_list(shown));
+  return kExitDone;
 }
 
 }  // namespace openpost::app

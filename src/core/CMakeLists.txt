@@ -2,5 +2,7 @@ openpost_add_domain(core
   SOURCES
     diagnostic.cpp
     nearest_name.cpp
+    text.cpp
     units.cpp
+    variables.cpp
   LIBS Eigen3::Eigen fmt::fmt)

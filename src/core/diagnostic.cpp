@@ -1,6 +1,7 @@
 #include "openpost/core/diagnostic.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 namespace openpost {
 
@@ -36,6 +37,12 @@ bool Diagnostics::has_errors() const { return error_count() > 0; }
 std::size_t Diagnostics::error_count() const {
   return static_cast<std::size_t>(std::count_if(
       items_.begin(), items_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; }));
+}
+
+void Diagnostics::sort_by_location() {
+  std::stable_sort(items_.begin(), items_.end(), [](const Diagnostic& a, const Diagnostic& b) {
+    return std::tie(a.loc.file, a.loc.line, a.loc.column) < std::tie(b.loc.file, b.loc.line, b.loc.column);
+  });
 }
 
 }  // namespace openpost

@@ -1,14 +1,11 @@
 #include "openpost/core/nearest_name.hpp"
 
 #include <algorithm>
-#include <cctype>
 #include <vector>
 
-namespace openpost {
+#include "openpost/core/text.hpp"
 
-namespace {
-char fold(char c) { return static_cast<char>(std::toupper(static_cast<unsigned char>(c))); }
-}  // namespace
+namespace openpost {
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
   const std::size_t n = a.size(), m = b.size();
@@ -18,9 +15,9 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   for (std::size_t i = 1; i <= n; ++i) {
     current[0] = i;
     for (std::size_t j = 1; j <= m; ++j) {
-      const std::size_t cost = fold(a[i - 1]) == fold(b[j - 1]) ? 0 : 1;
+      const std::size_t cost = to_upper_ascii(a[i - 1]) == to_upper_ascii(b[j - 1]) ? 0 : 1;
       current[j] = std::min({previous[j] + 1, current[j - 1] + 1, previous[j - 1] + cost});
-      if (i > 1 && j > 1 && fold(a[i - 1]) == fold(b[j - 2]) && fold(a[i - 2]) == fold(b[j - 1]))
+      if (i > 1 && j > 1 && to_upper_ascii(a[i - 1]) == to_upper_ascii(b[j - 2]) && to_upper_ascii(a[i - 2]) == to_upper_ascii(b[j - 1]))
         current[j] = std::min(current[j], before[j - 2] + 1);
     }
     std::swap(before, previous);

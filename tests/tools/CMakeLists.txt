@@ -10,22 +10,33 @@ add_test(NAME tools.include_graph_rejects_forbidden_edge
 set_tests_properties(tools.include_graph_rejects_forbidden_edge PROPERTIES
   PASS_REGULAR_EXPRESSION "src/math/uses_sim.cpp:3: forbidden include: math -> sim")
 
-# The command line (DECK.md section 5): --version answers; the subcommands that need later
-# capabilities say so and exit with status 2, writing nothing; a bad command line exits non-zero.
+# The command line (DECK.md section 5): --version and --help answer; check validates and
+# summarises; vars prints the dictionary; run validates, then says the simulator is not yet
+# available (status 2, nothing written); a bad command line exits 1.
 function(openpost_cli_test name status regex)
   add_test(NAME app.${name}
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:openpost>;${ARGN}" -DEXPECT_STATUS=${status}
             "-DEXPECT_OUTPUT=${regex}" -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 endfunction()
 
+set(example ${PROJECT_SOURCE_DIR}/examples/nesc_case6_sphere_drop.deck)
+set(bad_decks ${PROJECT_SOURCE_DIR}/tests/decks/bad/validation)
 openpost_cli_test(version 0 "^openpost ${PROJECT_VERSION}\n$" --version)
 openpost_cli_test(help 0 "run.*check.*vars" --help)
-openpost_cli_test(vars_not_yet_available 2 "openpost vars: not yet available" vars)
-openpost_cli_test(check_not_yet_available 2 "openpost check: not yet available"
-                  check ${PROJECT_SOURCE_DIR}/examples/nesc_case6_sphere_drop.deck)
-openpost_cli_test(run_not_yet_available 2 "openpost run: not yet available"
-                  run ${PROJECT_SOURCE_DIR}/examples/nesc_case6_sphere_drop.deck)
-openpost_cli_test(missing_deck_is_a_deck_error 2 "no_such.deck: error: cannot open the deck: No such file"
-                  check no_such.deck)
+openpost_cli_test(check_example 0 "nesc_case6_sphere_drop.deck: valid. Units ENGLISH; 2 event\\(s\\)" check ${example})
+openpost_cli_test(check_bad_deck 2
+  "unknown_input.deck:7:3: error: .*unknown input ALTIT.*did you mean 'ALTITO'.*1 error\\(s\\), 0 warning\\(s\\): nothing was run"
+  check ${bad_decks}/unknown_input.deck)
+openpost_cli_test(run_bad_deck 2 "UNKNOWN_CHOICE" run ${bad_decks}/unknown_choice.deck)
+openpost_cli_test(run_not_yet_available 2 "the deck is valid, but the trajectory simulator is not yet available" run ${example})
+openpost_cli_test(vars_all 0 "ALTITO +m \\| ft +position +altitude above the oblate surface" vars)
+openpost_cli_test(vars_word 0 "^NAME[^\n]*\nDYNP [^\n]*dynamic pressure[^\n]*\n$" vars DYNP)
+openpost_cli_test(vars_no_match 1 "no variable matches 'ALTTIO'; did you mean 'ALTITO'" vars ALTTIO)
+openpost_cli_test(missing_deck_is_a_deck_error 2 "no_such.deck: error: cannot open the deck: No such file" check no_such.deck)
 openpost_cli_test(no_subcommand_is_a_usage_error 1 "subcommand")
 openpost_cli_test(unknown_option_is_a_usage_error 1 "--frobnicate" check --frobnicate x.deck)
+
+# The generated reference pages in docs/ match what the program's tables say.
+add_test(NAME docs.up_to_date
+  COMMAND ${CMAKE_COMMAND} -DDOCGEN=$<TARGET_FILE:openpost_docgen> -DSOURCE_DOCS=${PROJECT_SOURCE_DIR}/docs
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_docs -P ${PROJECT_SOURCE_DIR}/tools/check_docs.cmake)

@@ -61,6 +61,9 @@ class Diagnostics {
   [[nodiscard]] std::size_t error_count() const;
   [[nodiscard]] const std::vector<Diagnostic>& items() const { return items_; }
   [[nodiscard]] bool empty() const { return items_.empty(); }
+  // Orders the diagnostics by file, line and column (stable: same place keeps report order),
+  // so that people read them top to bottom.
+  void sort_by_location();
 
  private:
   std::vector<Diagnostic> items_;

@@ -1,0 +1,119 @@
+#pragma once
+// The rows of the variable dictionary (variables.hpp): every named output variable, with POST's
+// internal Fortran symbol where the manual's List of Symbols gives one (post-symbols.csv). Names
+// the manual does not give are marked "(OpenPOST name)". Later capabilities add their rows here.
+
+#include <array>
+#include <string_view>
+
+#include "openpost/core/units.hpp"
+
+namespace openpost {
+
+struct VariableInfo {
+  std::string_view name;      // upper case, as decks write it
+  Dimension dimension;        // SI inside; the deck's unit system at the boundary
+  std::string_view category;  // groups the dictionary for people: "position", "air data", ...
+  std::string_view meaning;   // one line
+};
+
+namespace catalog {
+using D = Dimension;
+inline constexpr std::array kVariables = std::to_array<VariableInfo>({
+    // time
+    {"TIME", D::time, "time", "time since the start of the trajectory (event 1)"},
+    {"TDURP", D::time, "time", "time since the start of the current phase"},
+    // position
+    {"XI", D::length, "position", "inertial position, X component (ECI: x through Greenwich at t = 0)"},
+    {"YI", D::length, "position", "inertial position, Y component (ECI)"},
+    {"ZI", D::length, "position", "inertial position, Z component (ECI: along the spin axis)"},
+    {"GCRAD", D::length, "position", "geocentric radius, distance from the planet's centre"},
+    {"RS", D::length, "position", "radius of the oblate surface below the vehicle"},
+    {"ALTITO", D::length, "position", "altitude above the oblate surface (geodetic height)"},
+    {"GDLAT", D::angle, "position", "geodetic latitude"},
+    {"GCLAT", D::angle, "position", "geocentric latitude"},
+    {"LONG", D::angle, "position", "planet-relative longitude, positive East"},
+    {"LONGI", D::angle, "position", "inertial longitude, from the ECI x axis"},
+    // velocity
+    {"VXI", D::speed, "velocity", "inertial velocity, X component (ECI)"},
+    {"VYI", D::speed, "velocity", "inertial velocity, Y component (ECI)"},
+    {"VZI", D::speed, "velocity", "inertial velocity, Z component (ECI)"},
+    {"VELI", D::speed, "velocity", "magnitude of the inertial velocity"},
+    {"GAMMAI", D::angle, "velocity", "inertial flight-path angle, positive up"},
+    {"AZVELI", D::angle, "velocity", "azimuth of the inertial velocity, clockwise from North"},
+    {"VRXI", D::speed, "velocity", "planet-relative velocity in the inertial frame, X component"},
+    {"VRYI", D::speed, "velocity", "planet-relative velocity in the inertial frame, Y component"},
+    {"VRZI", D::speed, "velocity", "planet-relative velocity in the inertial frame, Z component"},
+    {"VELR", D::speed, "velocity", "magnitude of the planet-relative velocity"},
+    {"GAMMAR", D::angle, "velocity", "planet-relative flight-path angle, positive up"},
+    {"AZVELR", D::angle, "velocity", "azimuth of the planet-relative velocity, clockwise from North"},
+    {"UR", D::speed, "velocity", "planet-relative velocity, North component (G frame)"},
+    {"VR", D::speed, "velocity", "planet-relative velocity, East component (G frame)"},
+    {"WR", D::speed, "velocity", "planet-relative velocity, down component (G frame)"},
+    {"VAXI", D::speed, "velocity", "atmosphere-relative velocity in the inertial frame, X component"},
+    {"VAYI", D::speed, "velocity", "atmosphere-relative velocity in the inertial frame, Y component"},
+    {"VAZI", D::speed, "velocity", "atmosphere-relative velocity in the inertial frame, Z component"},
+    {"VELA", D::speed, "velocity", "magnitude of the atmosphere-relative velocity (airspeed)"},
+    {"GAMMAA", D::angle, "velocity", "atmosphere-relative flight-path angle, positive up"},
+    {"AZVELA", D::angle, "velocity", "azimuth of the atmosphere-relative velocity, clockwise from North"},
+    {"WXI", D::speed, "velocity", "wind velocity in the inertial frame, X component"},
+    {"WYI", D::speed, "velocity", "wind velocity in the inertial frame, Y component"},
+    {"WZI", D::speed, "velocity", "wind velocity in the inertial frame, Z component"},
+    // air data
+    {"PRES", D::pressure, "air data", "atmospheric pressure"},
+    {"DENS", D::density, "air data", "atmospheric density"},
+    {"TEMP", D::temperature, "air data", "atmospheric temperature (POST's ATEM)"},
+    {"CS", D::speed, "air data", "speed of sound"},
+    {"MACH", D::dimensionless, "air data", "Mach number, airspeed over the speed of sound"},
+    {"DYNP", D::pressure, "air data", "dynamic pressure, rho V_A^2 / 2"},
+    {"REYNO", D::dimensionless, "air data", "Reynolds number per reference length"},
+    // attitude
+    {"ALPHA", D::angle, "attitude", "angle of attack"},
+    {"BETA", D::angle, "attitude", "sideslip angle, positive nose left"},
+    {"BNKANG", D::angle, "attitude", "bank angle about the atmosphere-relative velocity"},
+    {"ALPTOT", D::angle, "attitude", "total angle of attack, between the body x axis and the relative wind"},
+    // forces and accelerations
+    {"DRAG", D::force, "forces", "aerodynamic drag"},
+    {"LIFT", D::force, "forces", "aerodynamic lift"},
+    {"CD", D::dimensionless, "forces", "drag coefficient (OpenPOST name)"},
+    {"CL", D::dimensionless, "forces", "lift coefficient"},
+    {"FAXB", D::force, "forces", "aerodynamic force in the body frame, X component"},
+    {"FAYB", D::force, "forces", "aerodynamic force in the body frame, Y component"},
+    {"FAZB", D::force, "forces", "aerodynamic force in the body frame, Z component"},
+    {"THRUST", D::force, "forces", "total rocket thrust of all engines"},
+    {"GXI", D::acceleration, "forces", "gravitational acceleration in the inertial frame, X component"},
+    {"GYI", D::acceleration, "forces", "gravitational acceleration in the inertial frame, Y component"},
+    {"GZI", D::acceleration, "forces", "gravitational acceleration in the inertial frame, Z component"},
+    {"ASM", D::acceleration, "forces", "magnitude of the sensed (non-gravitational) acceleration"},
+    // vehicle
+    {"WEIGHT", D::force, "vehicle", "gross vehicle weight, mass x g0"},
+    {"MASS", D::mass, "vehicle", "vehicle mass"},
+    {"WPROP", D::force, "vehicle", "weight of propellant remaining (POST's WPRP)"},
+    {"WDOT", D::force_rate, "vehicle", "time rate of change of vehicle weight"},
+    {"HEATRT", D::heat_flux, "vehicle", "laminar (stagnation-point) heat rate"},
+    {"TLHEAT", D::heat_load, "vehicle", "total heat load, the integral of HEATRT"},
+    // orbit
+    {"SEMJAX", D::length, "orbit", "semimajor axis of the osculating conic"},
+    {"ECCEN", D::dimensionless, "orbit", "eccentricity"},
+    {"INC", D::angle, "orbit", "inclination"},
+    {"LAN", D::angle, "orbit", "longitude of the ascending node"},
+    {"ARGP", D::angle, "orbit", "argument of perigee"},
+    {"TRUAN", D::angle, "orbit", "true anomaly"},
+    {"ALTA", D::length, "orbit", "apogee altitude above the equatorial radius"},
+    {"ALTP", D::length, "orbit", "perigee altitude above the equatorial radius"},
+    // range
+    {"DPRNG1", D::length, "range", "dot-product downrange from the initial position over the mean radius"},
+});
+
+// Other spellings of a name: POST's own symbol where DECK.md's binding vocabulary differs.
+struct VariableAlias {
+  std::string_view alias;
+  std::string_view name;
+};
+inline constexpr std::array kVariableAliases = std::to_array<VariableAlias>({
+    {"ATEM", "TEMP"},
+    {"WPRP", "WPROP"},
+});
+}  // namespace catalog
+
+}  // namespace openpost

@@ -1,0 +1,36 @@
+#pragma once
+// The variable dictionary: one registry of every named output variable (name, dimension,
+// meaning). It is what event criteria (CRITR), print lists (PRNT), table arguments and the
+// search's OPTVAR/DEPVR name. Names are resolved to a VariableId once, when the deck is
+// validated; nothing looks a name up while integrating.
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+
+#include "openpost/core/variable_catalog.hpp"
+
+namespace openpost {
+
+// Index of a variable in the dictionary.
+enum class VariableId : std::uint16_t {};
+
+[[nodiscard]] std::span<const VariableInfo> all_variables();
+[[nodiscard]] const VariableInfo& variable_info(VariableId id);
+
+// The variable of that name or alias, ignoring case.
+[[nodiscard]] std::optional<VariableId> find_variable(std::string_view name);
+
+// Every name and alias, for "did you mean" suggestions.
+[[nodiscard]] std::span<const std::string_view> variable_names();
+
+// Compile-time lookup for code that names a variable: a misspelt name does not compile.
+consteval VariableId variable_id(std::string_view name) {
+  for (std::size_t i = 0; i < catalog::kVariables.size(); ++i)
+    if (catalog::kVariables[i].name == name) return static_cast<VariableId>(i);
+  throw "unknown variable name";  // not a constant expression: compilation fails
+}
+
+}  // namespace openpost

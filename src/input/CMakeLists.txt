@@ -1,0 +1,18 @@
+openpost_add_domain(input
+  SOURCES
+    # syntax (DECK.md section 1)
+    namelist.cpp
+    namelist_lexer.cpp
+    # schema and validation (DECK.md sections 2-4)
+    schema.cpp
+    deck.cpp
+    input_reference.cpp
+    value_text.cpp
+    bind.cpp
+    deck_builder.cpp
+    initial_conditions_check.cpp
+    table_builder.cpp
+    search_check.cpp
+    deck_reader.cpp
+    deck_writer.cpp
+  DEPENDS core math)

@@ -1,0 +1,116 @@
+#include "openpost/input/deck.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "input_reference.hpp"
+#include "openpost/core/text.hpp"
+
+namespace openpost::input {
+
+namespace {
+
+// A schema default written as a METRIC deck would ("1.0", "20", "'RK4'"), for one element.
+std::optional<Scalar> default_of(const InputSpec& spec) {
+  std::string_view text = spec.default_value;
+  if (text.empty()) return std::nullopt;
+  if (text.front() == '\'') return std::string(text.substr(1, text.size() - 2));
+  if (spec.type == ValueType::integer) {
+    std::int64_t n = 0;
+    std::from_chars(text.data(), text.data() + text.size(), n);
+    return n;
+  }
+  double x = 0.0;
+  std::from_chars(text.data(), text.data() + text.size(), x);
+  return to_si(x, spec.dimension, UnitSystem::metric);
+}
+
+}  // namespace
+
+std::size_t InputValue::set_count() const {
+  return static_cast<std::size_t>(std::count_if(elements.begin(), elements.end(), [](const auto& e) { return e.has_value(); }));
+}
+
+InputSet::InputSet() : values_(all_inputs().size()), set_here_(all_inputs().size(), false) {}
+
+const InputValue* InputSet::find(InputId id) const {
+  const auto& v = values_[index(id)];
+  return v ? &*v : nullptr;
+}
+
+const Scalar* InputSet::element(InputId id, std::size_t element) const {
+  const InputValue* v = find(id);
+  if (!v || element == 0 || element > v->elements.size() || !v->elements[element - 1]) return nullptr;
+  return &*v->elements[element - 1];
+}
+
+template <typename T>
+std::optional<T> InputSet::typed(InputId id, std::size_t element) const {
+  if (const Scalar* s = this->element(id, element))
+    if (const auto* x = std::get_if<T>(s)) return *x;
+  if (has(id)) return std::nullopt;  // set, but not this element (or not of this type): no default
+  if (auto d = default_of(input_spec(id)))
+    if (const auto* x = std::get_if<T>(&*d)) return *x;
+  return std::nullopt;
+}
+
+std::optional<double> InputSet::real(InputId id, std::size_t element) const { return typed<double>(id, element); }
+
+std::optional<std::int64_t> InputSet::integer(InputId id, std::size_t element) const {
+  return typed<std::int64_t>(id, element);
+}
+
+std::optional<std::string> InputSet::text(InputId id, std::size_t element) const {
+  return typed<std::string>(id, element);
+}
+
+std::optional<VariableId> InputSet::variable(InputId id, std::size_t element) const {
+  return typed<VariableId>(id, element);
+}
+
+Dimension InputSet::dimension_of(InputId id, std::size_t element) const {
+  const InputSpec& spec = input_spec(id);
+  if (spec.dimension_from.input.empty()) return spec.dimension;
+  const std::optional<InputId> source = find_input(spec.group, spec.dimension_from.input);
+  const std::size_t source_element = spec.dimension_from.element == 0 ? element : spec.dimension_from.element;
+  const Scalar* s = source ? this->element(*source, source_element) : nullptr;
+  if (!s) return Dimension::dimensionless;
+  if (const auto* var = std::get_if<VariableId>(s)) return variable_info(*var).dimension;
+  if (const auto* name = std::get_if<std::string>(s))
+    if (const auto ref = parse_input_reference(*name)) return input_spec(ref->input).dimension;
+  return Dimension::dimensionless;
+}
+
+void InputSet::set(InputId id, InputValue value) {
+  values_[index(id)] = std::move(value);
+  set_here_[index(id)] = true;
+}
+
+void InputSet::carry(const InputSet& previous) {
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    if (!previous.values_[i] || all_inputs()[i].scope == Scope::event) continue;
+    if (!set_here_[i]) {
+      values_[i] = previous.values_[i];
+      continue;
+    }
+    // As in a NAMELIST read, a group that sets some elements of an array keeps the others.
+    std::vector<std::optional<Scalar>>& mine = values_[i]->elements;
+    const std::vector<std::optional<Scalar>>& theirs = previous.values_[i]->elements;
+    if (mine.size() < theirs.size()) mine.resize(theirs.size());
+    for (std::size_t e = 0; e < theirs.size(); ++e)
+      if (!mine[e]) mine[e] = theirs[e];
+  }
+}
+
+const DeckTable* Deck::find_table(std::string_view name) const {
+  const auto it = std::find_if(tables.begin(), tables.end(),
+                               [&](const DeckTable& t) { return equal_ignoring_case(t.spec.name, name); });
+  return it == tables.end() ? nullptr : &*it;
+}
+
+const Phase* Deck::find_phase(double event_number) const {
+  const auto it = std::find_if(phases.begin(), phases.end(), [&](const Phase& p) { return p.event_number == event_number; });
+  return it == phases.end() ? nullptr : &*it;
+}
+
+}  // namespace openpost::input

@@ -1,0 +1,151 @@
+#include "deck_builder.hpp"
+
+#include <fmt/format.h>
+
+#include "openpost/input/deck_messages.hpp"
+
+namespace openpost::input {
+
+namespace msg = messages;
+
+namespace {
+
+constexpr InputId kEvent = input_id("EVENT");
+constexpr InputId kEventType = input_id("EVTYPE");
+constexpr InputId kCriterion = input_id("CRITR");
+constexpr InputId kValue = input_id("VALUE");
+constexpr InputId kRepeatIncrement = input_id("REPINC");
+constexpr InputId kRepeatCount = input_id("REPNUM");
+constexpr InputId kRepeatValues = input_id("REPVAL");
+constexpr InputId kFinalEvent = input_id("FESN");
+
+EventType event_type_of(const InputSet& values) {
+  const std::string t = values.text(kEventType).value_or("PRIMARY");
+  if (t == "SECONDARY") return EventType::secondary;
+  if (t == "ROVING") return EventType::roving;
+  if (t == "REPEATING") return EventType::repeating;
+  return EventType::primary;
+}
+
+const SourceLoc& loc_of(const BoundGroup& g, InputId id) {
+  const InputValue* v = g.values.find(id);
+  return v ? v->loc : g.loc;
+}
+
+std::string key_of(const BoundGroup& g, InputId id) { return fmt::format("{} / {}", g.label, input_spec(id).name); }
+
+}  // namespace
+
+void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string key, std::string expected,
+            std::string suggestion) {
+  d.loc = loc;
+  d.key_path = std::move(key);
+  d.expected = std::move(expected);
+  d.suggestion = std::move(suggestion);
+  out.add(std::move(d));
+}
+
+void check_events(const std::vector<const BoundGroup*>& gendat, Diagnostics& out) {
+  std::optional<double> previous;
+  for (std::size_t k = 0; k < gendat.size(); ++k) {
+    const BoundGroup& g = *gendat[k];
+    const std::optional<double> number = g.values.real(kEvent);
+    const std::string shown = number ? fmt::format("{}", *number) : "?";
+    if (k == 0) {
+      for (InputId id : {kCriterion, kValue, kRepeatIncrement, kRepeatCount, kRepeatValues})
+        if (g.was_assigned(id))
+          report(out, make_diagnostic(msg::kFirstEventCriterion, input_spec(id).name), loc_of(g, id), key_of(g, id),
+                 "initial conditions and first-phase inputs");
+    } else {
+      if (!number && !g.was_assigned(kEvent))
+        report(out, make_diagnostic(msg::kEventMissing), g.loc, g.label, "EVENT = <number> in every $GENDAT after the first");
+      if (!g.values.has(kCriterion) && !g.was_assigned(kCriterion))
+        report(out, make_diagnostic(msg::kCriterionMissing, shown), g.loc, g.label,
+               "CRITR = '<variable>' and VALUE = <value>, e.g. CRITR = 'TIME', VALUE = 30.0");
+      const bool repeating = event_type_of(g.values) == EventType::repeating;
+      const bool has_list = g.was_assigned(kRepeatValues);
+      if (repeating) {
+        const bool has_increment = g.was_assigned(kRepeatIncrement) && g.was_assigned(kRepeatCount);
+        if (has_list == has_increment)
+          report(out, make_diagnostic(msg::kRepeatIncomplete, shown, has_list ? "REPVAL or REPINC/REPNUM, not both"
+                                                                               : "REPINC and REPNUM, or REPVAL"),
+                 loc_of(g, kEventType), key_of(g, kEventType), "REPINC and REPNUM (with VALUE the first), or REPVAL");
+      } else {
+        for (InputId id : {kRepeatIncrement, kRepeatCount, kRepeatValues})
+          if (g.was_assigned(id))
+            report(out, make_diagnostic(msg::kRepeatOnlyForRepeating, input_spec(id).name, shown), loc_of(g, id),
+                   key_of(g, id), "EVTYPE = 'REPEATING'");
+      }
+      if (g.values.has(kCriterion) && !g.was_assigned(kValue) && !(repeating && has_list))
+        report(out, make_diagnostic(msg::kValueMissing, shown), loc_of(g, kCriterion), key_of(g, kCriterion),
+               "VALUE = <the criterion's value at the event>");
+    }
+    const double n = number.value_or(k == 0 ? 1.0 : previous.value_or(0.0));
+    if (previous && number && !(*number > *previous))
+      report(out, make_diagnostic(msg::kEventNotIncreasing, *number, *previous), loc_of(g, kEvent), key_of(g, kEvent),
+             fmt::format("an event number greater than {}", *previous));
+    if (number || k == 0) previous = n;
+  }
+}
+
+std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units, const std::string& path,
+                               Diagnostics& out) {
+  std::vector<const BoundGroup*> gendat, tables;
+  const BoundGroup* search = nullptr;
+  for (const BoundGroup& g : groups) {
+    if (g.kind == GroupKind::gendat) gendat.push_back(&g);
+    if (g.kind == GroupKind::table) tables.push_back(&g);
+    if (g.kind == GroupKind::search) {
+      if (search)
+        report(out, make_diagnostic(msg::kSearchRepeated), g.loc, g.label, "one $SEARCH group");
+      else
+        search = &g;
+    }
+  }
+  if (gendat.empty()) {
+    report(out, make_diagnostic(msg::kDeckEmpty), SourceLoc{path, 1, 1}, "",
+           "a $GENDAT group with the initial conditions (event 1)");
+    return std::nullopt;
+  }
+
+  check_events(gendat, out);
+  check_initial_conditions(*gendat.front(), out);
+
+  Deck deck;
+  deck.path = path;
+  deck.units = units;
+  for (std::size_t k = 0; k < gendat.size(); ++k) {
+    Phase phase;
+    phase.event_number = gendat[k]->values.real(kEvent).value_or(k == 0 ? 1.0 : 0.0);
+    phase.event_type = event_type_of(gendat[k]->values);
+    phase.inputs = gendat[k]->values;
+    if (k > 0) phase.inputs.carry(deck.phases.back().inputs);
+    phase.loc = gendat[k]->loc;
+    deck.phases.push_back(std::move(phase));
+  }
+
+  const BoundGroup& first = *gendat.front();
+  if (const std::optional<double> fesn = first.values.real(kFinalEvent)) {
+    if (!deck.find_phase(*fesn)) {
+      std::string events;
+      for (const Phase& p : deck.phases) events += fmt::format("{}{}", events.empty() ? "" : ", ", p.event_number);
+      report(out, make_diagnostic(msg::kFesnNoSuchEvent, *fesn), loc_of(first, kFinalEvent), key_of(first, kFinalEvent),
+             fmt::format("one of the event numbers: {}", events));
+    }
+  } else if (!first.was_assigned(kFinalEvent)) {
+    report(out, make_diagnostic(msg::kFesnMissing), first.loc, first.label,
+           "FESN = <the number of the event that ends the problem> in the first $GENDAT");
+  }
+
+  deck.tables = build_tables(tables, deck.phases, units, out);
+  check_aerodynamics(deck.phases, out);
+  if (search) {
+    check_search(*search, deck.phases, out);
+    deck.search = search->values;
+    deck.search_loc = search->loc;
+  }
+  if (out.has_errors()) return std::nullopt;
+  return deck;
+}
+
+}  // namespace openpost::input

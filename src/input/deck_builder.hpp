@@ -1,0 +1,30 @@
+#pragma once
+// Whole-deck validation and assembly (STYLE.md P10, third stage): events and phases with POST's
+// carry-over rule, the final event, initial conditions, tables and their uses, the search
+// problem. Every problem is reported; a deck is returned only when there is no error.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bind.hpp"
+#include "openpost/input/deck.hpp"
+
+namespace openpost::input {
+
+[[nodiscard]] std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
+                                             const std::string& path, Diagnostics& out);
+
+// The checks, one concept each (deck_builder.cpp runs them in this order).
+void check_events(const std::vector<const BoundGroup*>& gendat, Diagnostics& out);
+void check_initial_conditions(const BoundGroup& first, Diagnostics& out);
+std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& tables, const std::vector<Phase>& phases,
+                                    UnitSystem units, Diagnostics& out);
+void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out);
+void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out);
+
+// Reports `spec` at `loc` with a key path, an expected text and a suggestion.
+void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string key, std::string expected = {},
+            std::string suggestion = {});
+
+}  // namespace openpost::input

@@ -1,0 +1,51 @@
+#include "openpost/input/deck_reader.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "bind.hpp"
+#include "deck_builder.hpp"
+#include "openpost/input/deck_messages.hpp"
+#include "openpost/input/namelist.hpp"
+
+namespace openpost::input {
+
+namespace {
+
+std::optional<Deck> parse_bind_build(std::string_view text, const std::string& path, Diagnostics& out) {
+  const std::size_t errors_before = out.error_count();
+  const NamelistFile file = parse_namelist(text, path, out);
+  // After a syntax error, recovery may have cut groups short or skipped values: binding them
+  // would mostly report consequences, so the reader stops at the syntax (all of it reported).
+  if (out.error_count() != errors_before) return std::nullopt;
+  const UnitSystem units = declared_units(file);
+  std::optional<Deck> deck = build_deck(bind_groups(file, units, out), units, path, out);
+  if (out.error_count() != errors_before) return std::nullopt;
+  return deck;
+}
+
+}  // namespace
+
+std::optional<Deck> read_deck_text(std::string_view text, const std::string& path, Diagnostics& out) {
+  std::optional<Deck> deck = parse_bind_build(text, path, out);
+  out.sort_by_location();
+  return deck;
+}
+
+std::optional<Deck> read_deck(const std::string& path, Diagnostics& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    Diagnostic d = make_diagnostic(messages::kDeckUnreadable, std::strerror(errno));
+    d.loc.file = path;
+    d.expected = "a readable deck file";
+    out.add(std::move(d));
+    return std::nullopt;
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return read_deck_text(text.str(), path, out);
+}
+
+}  // namespace openpost::input

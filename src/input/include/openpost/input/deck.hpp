@@ -1,0 +1,97 @@
+#pragma once
+// A read and validated deck (DECK.md section 2): the phases with their inputs after POST's
+// carry-over rule, the tables, and the search problem, all in SI. This is what the factories that
+// build the models read; no physics code sees it (STYLE.md P2).
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "openpost/core/diagnostic.hpp"
+#include "openpost/core/units.hpp"
+#include "openpost/core/variables.hpp"
+#include "openpost/input/schema.hpp"
+#include "openpost/math/table_spec.hpp"
+
+namespace openpost::input {
+
+// One element of an input: a number in SI, an integer, a logical, a string (choices upper case,
+// table and input names upper case) or a variable of the dictionary.
+using Scalar = std::variant<double, std::int64_t, bool, std::string, VariableId>;
+
+// The value of one input as a group set it. Arrays hold their elements in Fortran order (for a
+// 2-D input, element (r, c) is at (r - 1) + (c - 1) * rows); elements not set are empty.
+struct InputValue {
+  std::vector<std::optional<Scalar>> elements;
+  SourceLoc loc;  // where the group first assigned it
+
+  [[nodiscard]] std::size_t set_count() const;
+};
+
+// The inputs in force in one phase (or one $SEARCH / $TABLE group).
+class InputSet {
+ public:
+  InputSet();
+
+  [[nodiscard]] const InputValue* find(InputId id) const;
+  [[nodiscard]] bool has(InputId id) const { return find(id) != nullptr; }
+  // Whether the group of this phase set it (false: carried over, or absent).
+  [[nodiscard]] bool set_here(InputId id) const { return set_here_[index(id)]; }
+
+  // Element `element` (1-based) of a real input in SI: its value, or the schema's default
+  // (in METRIC units), or nullopt.
+  [[nodiscard]] std::optional<double> real(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] std::optional<std::int64_t> integer(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] std::optional<std::string> text(InputId id, std::size_t element = 1) const;  // choice, names, text
+  [[nodiscard]] std::optional<VariableId> variable(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] const Scalar* element(InputId id, std::size_t element) const;
+
+  // The dimension of element `element` of a real input: the schema's, or that of the variable or
+  // input that another input of this set names (InputSpec::dimension_from).
+  [[nodiscard]] Dimension dimension_of(InputId id, std::size_t element) const;
+
+  void set(InputId id, InputValue value);  // as set by this phase's group
+  // POST's carry-over rule: take every non-event input of the previous phase that this group did
+  // not set, and the elements this group left unset of the arrays it did set.
+  void carry(const InputSet& previous);
+
+ private:
+  static std::size_t index(InputId id) { return static_cast<std::size_t>(id); }
+  template <typename T>
+  [[nodiscard]] std::optional<T> typed(InputId id, std::size_t element) const;
+  std::vector<std::optional<InputValue>> values_;
+  std::vector<bool> set_here_;
+};
+
+enum class EventType { primary, secondary, roving, repeating };
+
+struct Phase {
+  double event_number = 1.0;  // the event that starts this phase
+  EventType event_type = EventType::primary;
+  InputSet inputs;            // event inputs of that event, and every carried input in force
+  SourceLoc loc;              // the $GENDAT group
+};
+
+struct DeckTable {
+  math::TableSpec spec;         // breakpoints and values in SI
+  Dimension value_dimension = Dimension::dimensionless;  // of F, from the inputs that use the table
+  std::vector<VariableId> arguments;
+  std::optional<VariableId> multiplier_variable;
+};
+
+struct Deck {
+  std::string path;
+  UnitSystem units = UnitSystem::metric;
+  std::vector<Phase> phases;  // phases[0] starts at the first event
+  std::vector<DeckTable> tables;
+  std::optional<InputSet> search;
+  SourceLoc search_loc;
+
+  [[nodiscard]] const DeckTable* find_table(std::string_view name) const;
+  [[nodiscard]] const Phase* find_phase(double event_number) const;
+};
+
+}  // namespace openpost::input

@@ -1,0 +1,86 @@
+#pragma once
+// The catalog of deck binding and validation messages (STYLE.md P10). Identifiers are stable:
+// tests and users rely on them. docs/messages.md lists them all.
+
+#include <array>
+
+#include "openpost/core/diagnostic.hpp"
+
+namespace openpost::input::messages {
+
+using S = Severity;
+
+// ---- files and groups
+inline constexpr MessageSpec kDeckUnreadable{"DECK_UNREADABLE", S::error, "cannot open the deck: {}"};
+inline constexpr MessageSpec kDeckEmpty{"DECK_NO_GENDAT", S::error, "the deck has no $GENDAT group"};
+inline constexpr MessageSpec kUnknownGroup{"UNKNOWN_GROUP", S::error, "unknown group ${}"};
+inline constexpr MessageSpec kMonteNotAvailable{"MONTE_NOT_AVAILABLE", S::error,
+                                                "Monte Carlo dispersions ($MONTE) are not available in this version"};
+inline constexpr MessageSpec kSearchRepeated{"SEARCH_REPEATED", S::error, "a deck has at most one $SEARCH group"};
+// ---- one assignment
+inline constexpr MessageSpec kUnknownInput{"UNKNOWN_INPUT", S::error, "unknown input {} in {}"};
+inline constexpr MessageSpec kInputInOtherGroup{"INPUT_IN_OTHER_GROUP", S::error, "{} is an input of {}, not of {}"};
+inline constexpr MessageSpec kNotAnArray{"NOT_AN_ARRAY", S::error, "{} is a single value, not an array"};
+inline constexpr MessageSpec kSubscriptCount{"SUBSCRIPT_COUNT", S::error, "{} takes {} subscript(s), {} given"};
+inline constexpr MessageSpec kSubscriptOutOfRange{"SUBSCRIPT_OUT_OF_RANGE", S::error, "{} has no element {}"};
+inline constexpr MessageSpec kTooManyValues{"TOO_MANY_VALUES", S::error, "{} values given for {}, which has room for {} from element {}"};
+inline constexpr MessageSpec kWrongType{"WRONG_TYPE", S::error, "{} wants {}, not {}"};
+inline constexpr MessageSpec kNotAnInteger{"NOT_AN_INTEGER", S::error, "{} wants a whole number, not {}"};
+inline constexpr MessageSpec kUnknownChoice{"UNKNOWN_CHOICE", S::error, "'{}' is not a value of {}"};
+inline constexpr MessageSpec kUnknownVariable{"UNKNOWN_VARIABLE", S::error, "'{}' is not a variable of the dictionary"};
+inline constexpr MessageSpec kUnknownInputName{"UNKNOWN_INPUT_NAME", S::error, "'{}' is not a $GENDAT input that can be varied"};
+inline constexpr MessageSpec kOutOfRange{"OUT_OF_RANGE", S::error, "{} = {} is out of range"};
+inline constexpr MessageSpec kDuplicateAssignment{"DUPLICATE_ASSIGNMENT", S::warning,
+                                                  "{} is set twice in this group; the later value is used"};
+inline constexpr MessageSpec kFirstEventOnly{"FIRST_EVENT_ONLY", S::error, "{} can be set only in the first $GENDAT"};
+// ---- events
+inline constexpr MessageSpec kEventMissing{"EVENT_MISSING", S::error, "this $GENDAT does not say which EVENT it is"};
+inline constexpr MessageSpec kEventNotIncreasing{"EVENT_NOT_INCREASING", S::error,
+                                                 "event {} does not follow event {}: event numbers must increase"};
+inline constexpr MessageSpec kCriterionMissing{"CRITERION_MISSING", S::error, "event {} has no criterion (CRITR)"};
+inline constexpr MessageSpec kValueMissing{"VALUE_MISSING", S::error, "event {} has a criterion but no VALUE"};
+inline constexpr MessageSpec kFirstEventCriterion{"FIRST_EVENT_CRITERION", S::error,
+                                                  "the first event is the start of the trajectory: it takes no {}"};
+inline constexpr MessageSpec kRepeatIncomplete{"REPEAT_INCOMPLETE", S::error, "repeating event {} needs {}"};
+inline constexpr MessageSpec kRepeatOnlyForRepeating{"REPEAT_NOT_REPEATING", S::error,
+                                                     "{} is set but event {} is not EVTYPE = 'REPEATING'"};
+inline constexpr MessageSpec kFesnMissing{"FESN_MISSING", S::error, "the final event number FESN is not set"};
+inline constexpr MessageSpec kFesnNoSuchEvent{"FESN_NO_SUCH_EVENT", S::error, "FESN = {} is not the number of any event"};
+// ---- initial conditions
+inline constexpr MessageSpec kPositionMissing{"POSITION_MISSING", S::error, "the initial position is not given"};
+inline constexpr MessageSpec kPositionConflict{"POSITION_CONFLICT", S::error, "the initial position is given twice: {} and {}"};
+inline constexpr MessageSpec kPositionIncomplete{"POSITION_INCOMPLETE", S::error, "the initial position needs {}"};
+inline constexpr MessageSpec kVelocityMissing{"VELOCITY_MISSING", S::error, "the initial velocity is not given"};
+inline constexpr MessageSpec kVelocityConflict{"VELOCITY_CONFLICT", S::error, "the initial velocity is given twice: {} and {}"};
+inline constexpr MessageSpec kVelocityIncomplete{"VELOCITY_INCOMPLETE", S::error, "the initial velocity needs {}"};
+// ---- tables
+inline constexpr MessageSpec kTableUndefined{"TABLE_UNDEFINED", S::error, "no $TABLE is named '{}'"};
+inline constexpr MessageSpec kTableDuplicate{"TABLE_DUPLICATE", S::error, "a $TABLE named '{}' is already defined at line {}"};
+inline constexpr MessageSpec kTableUnused{"TABLE_UNUSED", S::warning, "defined but no input uses it"};
+inline constexpr MessageSpec kTableRequired{"TABLE_INPUT_MISSING", S::error, "this $TABLE has no {}"};
+inline constexpr MessageSpec kTableDimensionConflict{"TABLE_DIMENSION_CONFLICT", S::error,
+                                                     "$TABLE '{}' gives a {} for {} but a {} for {}"};
+inline constexpr MessageSpec kAeroTablesMissing{"AERO_TABLES_MISSING", S::error, "AERO = '{}' needs the coefficient tables {}"};
+// ---- search
+inline constexpr MessageSpec kSearchNoVariables{"SEARCH_NO_INDEPENDENT", S::error, "the $SEARCH has no independent variable (INDVR)"};
+inline constexpr MessageSpec kSearchIncomplete{"SEARCH_INCOMPLETE", S::error, "{}({}) is set but {}({}) is not"};
+inline constexpr MessageSpec kSearchNoSuchEvent{"SEARCH_NO_SUCH_EVENT", S::error, "{} = {}: no event has that number"};
+inline constexpr MessageSpec kSearchNoObjective{"SEARCH_OBJECTIVE_INCOMPLETE", S::error, "{} is set but {} is not"};
+inline constexpr MessageSpec kSearchNoStartValue{"SEARCH_NO_START_VALUE", S::error,
+                                                 "INDVR({}) = '{}' has no value at event {} and no U({}) is given"};
+inline constexpr MessageSpec kSearchInputNotAtEvent{"SEARCH_INPUT_NOT_AT_EVENT", S::error,
+                                                    "INDVR({}) = '{}' is set only in the first $GENDAT, not at event {}"};
+
+inline constexpr auto kAll = std::to_array<MessageSpec>({
+    kDeckUnreadable, kDeckEmpty, kUnknownGroup, kMonteNotAvailable, kSearchRepeated, kUnknownInput,
+    kInputInOtherGroup, kNotAnArray, kSubscriptCount, kSubscriptOutOfRange, kTooManyValues, kWrongType,
+    kNotAnInteger, kUnknownChoice, kUnknownVariable, kUnknownInputName, kOutOfRange, kDuplicateAssignment,
+    kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,
+    kRepeatIncomplete, kRepeatOnlyForRepeating, kFesnMissing, kFesnNoSuchEvent, kPositionMissing,
+    kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
+    kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
+    kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
+    kSearchInputNotAtEvent,
+});
+
+}  // namespace openpost::input::messages

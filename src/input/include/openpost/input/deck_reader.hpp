@@ -1,0 +1,21 @@
+#pragma once
+// The deck reader's one entry point: lex and parse (namelist.hpp), bind to the schema
+// (schema.hpp), validate the whole deck, and return it, or nothing and every problem found.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "openpost/core/diagnostic.hpp"
+#include "openpost/input/deck.hpp"
+
+namespace openpost::input {
+
+// Reads the deck at `path`. Diagnostics (errors and warnings) go to `out`; a deck is returned
+// only when there is no error.
+[[nodiscard]] std::optional<Deck> read_deck(const std::string& path, Diagnostics& out);
+
+// The same for deck text already in memory; `path` names it in messages.
+[[nodiscard]] std::optional<Deck> read_deck_text(std::string_view text, const std::string& path, Diagnostics& out);
+
+}  // namespace openpost::input

@@ -1,0 +1,182 @@
+#pragma once
+// The rows of the deck schema: every input a deck may set, declared once (DECK.md sections 2-4).
+// Ranges are in SI. Later capabilities add their rows here.
+
+#include <array>
+#include <numbers>
+#include <string_view>
+
+#include "openpost/input/input_spec.hpp"
+
+namespace openpost::input::catalog {
+
+using D = Dimension;
+using V = ValueType;
+using S = Scope;
+using G = GroupKind;
+inline constexpr double kDeg = std::numbers::pi / 180.0;
+
+inline constexpr std::array<std::string_view, 4> kEventTypes = {"PRIMARY", "SECONDARY", "ROVING", "REPEATING"};
+inline constexpr std::array<std::string_view, 2> kUnitSystems = {"METRIC", "ENGLISH"};
+inline constexpr std::array<std::string_view, 4> kPlanets = {"FISHER1960", "SMITHSONIAN", "WGS84", "SPHERE"};
+inline constexpr std::array<std::string_view, 3> kGravityModels = {"POINT", "J2", "J4"};
+inline constexpr std::array<std::string_view, 6> kAtmospheres = {"NONE", "US1962", "US1976", "PATRICK1963",
+                                                                 "EXPONENTIAL", "TABLE"};
+inline constexpr std::array<std::string_view, 3> kAeroForms = {"NONE", "LIFTDRAG", "AXIALNORMAL"};
+inline constexpr std::array<std::string_view, 2> kIntegrators = {"RK4", "RK8"};
+inline constexpr std::array<std::string_view, 6> kSearchMethods = {"PGA", "TARGET", "STEEPEST", "CONJGRAD",
+                                                                   "DAVIDON", "SLSQP"};
+inline constexpr std::array<std::string_view, 2> kOptimizationSenses = {"MAX", "MIN"};
+inline constexpr std::array<std::string_view, 2> kInterpolations = {"LINEAR", "CUBIC"};
+inline constexpr std::array<std::string_view, 3> kOutsidePolicies = {"ERROR", "CLAMP", "EXTRAPOLATE"};
+
+inline constexpr std::size_t kMaxAeroTables = 8;       // POST: each coefficient sums up to 8 tables (V-15)
+inline constexpr std::size_t kMaxPrintVariables = 200;
+inline constexpr std::size_t kMaxRepeatValues = 100;
+inline constexpr std::size_t kMaxSearchVariables = 100;
+inline constexpr std::size_t kMaxBreakpoints = 100000;
+inline constexpr std::size_t kMaxTableValues = 10000000;
+
+inline constexpr auto kInputs = std::to_array<InputSpec>({
+    // ---- $GENDAT: the event ------------------------------------------------------------------
+    real_input("EVENT").at(S::event).about("event", "event number (real, increasing); the first $GENDAT is event 1 unless it says otherwise"),
+    typed_input("EVTYPE", V::choice).one_of(kEventTypes).at(S::event).defaults("'PRIMARY'")
+        .about("event", "kind of event: primary (in order), secondary, roving or repeating"),
+    typed_input("CRITR", V::variable).at(S::event).about("event", "the variable whose value triggers the event"),
+    real_input("VALUE").dimension_of("CRITR").at(S::event).about("event", "the value of CRITR at which the event occurs"),
+    real_input("CRTOL").dimension_of("CRITR").above(0.0).at(S::event)
+        .about("event", "tolerance on the criterion (default chosen per variable)"),
+    real_input("REPINC").dimension_of("CRITR").at(S::event)
+        .about("event", "repeating event: increment of VALUE between occurrences"),
+    typed_input("REPNUM", V::integer).at_least(1.0).at(S::event)
+        .about("event", "repeating event: number of occurrences"),
+    real_input("REPVAL").dimension_of("CRITR").array(kMaxRepeatValues).at(S::event)
+        .about("event", "repeating event: the list of criterion values, instead of REPINC/REPNUM"),
+    // ---- $GENDAT: problem set-up (first event) ----------------------------------------------
+    typed_input("UNITS", V::choice).one_of(kUnitSystems).at(S::first_event).defaults("'METRIC'")
+        .about("problem", "unit system of the deck and its outputs (angles are degrees in both)"),
+    real_input("FESN").at(S::first_event).about("problem", "final event number: the problem ends when this event occurs"),
+    real_input("MAXTIM", D::time).above(0.0).about("problem", "abort when TIME exceeds this"),
+    real_input("ALTMAX", D::length).about("problem", "abort when ALTITO exceeds this"),
+    real_input("ALTMIN", D::length).about("problem", "abort when ALTITO falls below this"),
+    // ---- $GENDAT: initial position (one option) -----------------------------------------------
+    real_input("XI", D::length).at(S::first_event).about("initial position", "inertial position, X component"),
+    real_input("YI", D::length).at(S::first_event).about("initial position", "inertial position, Y component"),
+    real_input("ZI", D::length).at(S::first_event).about("initial position", "inertial position, Z component"),
+    real_input("GDLAT", D::angle).within(-90.0 * kDeg, 90.0 * kDeg).at(S::first_event)
+        .about("initial position", "geodetic latitude"),
+    real_input("GCLAT", D::angle).within(-90.0 * kDeg, 90.0 * kDeg).at(S::first_event)
+        .about("initial position", "geocentric latitude"),
+    real_input("LONG", D::angle).at(S::first_event).about("initial position", "planet-relative longitude, positive East"),
+    real_input("LONGI", D::angle).at(S::first_event).about("initial position", "inertial longitude"),
+    real_input("ALTITO", D::length).at(S::first_event).about("initial position", "altitude above the oblate surface"),
+    real_input("GCRAD", D::length).above(0.0).at(S::first_event).about("initial position", "geocentric radius"),
+    // ---- $GENDAT: initial velocity (one option) -----------------------------------------------
+    real_input("VXI", D::speed).at(S::first_event).about("initial velocity", "inertial velocity, X component"),
+    real_input("VYI", D::speed).at(S::first_event).about("initial velocity", "inertial velocity, Y component"),
+    real_input("VZI", D::speed).at(S::first_event).about("initial velocity", "inertial velocity, Z component"),
+    real_input("VELI", D::speed).at_least(0.0).at(S::first_event).about("initial velocity", "inertial speed"),
+    real_input("GAMMAI", D::angle).within(-90.0 * kDeg, 90.0 * kDeg).at(S::first_event).defaults("0.0")
+        .about("initial velocity", "inertial flight-path angle"),
+    real_input("AZVELI", D::angle).at(S::first_event).defaults("0.0")
+        .about("initial velocity", "inertial velocity azimuth, clockwise from North"),
+    real_input("VELR", D::speed).at_least(0.0).at(S::first_event).about("initial velocity", "planet-relative speed"),
+    real_input("GAMMAR", D::angle).within(-90.0 * kDeg, 90.0 * kDeg).at(S::first_event).defaults("0.0")
+        .about("initial velocity", "planet-relative flight-path angle"),
+    real_input("AZVELR", D::angle).at(S::first_event).defaults("0.0")
+        .about("initial velocity", "planet-relative velocity azimuth, clockwise from North"),
+    real_input("VELA", D::speed).at_least(0.0).at(S::first_event).about("initial velocity", "atmosphere-relative speed"),
+    real_input("GAMMAA", D::angle).within(-90.0 * kDeg, 90.0 * kDeg).at(S::first_event).defaults("0.0")
+        .about("initial velocity", "atmosphere-relative flight-path angle"),
+    real_input("AZVELA", D::angle).at(S::first_event).defaults("0.0")
+        .about("initial velocity", "atmosphere-relative velocity azimuth, clockwise from North"),
+    real_input("ALTP", D::length).at(S::first_event).about("initial velocity", "orbit: perigee altitude"),
+    real_input("ALTA", D::length).at(S::first_event).about("initial velocity", "orbit: apogee altitude"),
+    real_input("INC", D::angle).within(0.0, 180.0 * kDeg).at(S::first_event).about("initial velocity", "orbit: inclination"),
+    real_input("LAN", D::angle).at(S::first_event).defaults("0.0").about("initial velocity", "orbit: longitude of the ascending node"),
+    real_input("ARGP", D::angle).at(S::first_event).defaults("0.0").about("initial velocity", "orbit: argument of perigee"),
+    real_input("TRUAN", D::angle).at(S::first_event).defaults("0.0").about("initial velocity", "orbit: true anomaly"),
+    // ---- $GENDAT: planet ----------------------------------------------------------------------
+    typed_input("PLANET", V::choice).one_of(kPlanets).defaults("'FISHER1960'")
+        .about("planet", "planet model: constants of the 1960 Fisher Earth (POST's default), Smithsonian, WGS-84, or a sphere"),
+    real_input("RE", D::length).above(0.0).about("planet", "equatorial radius (overrides PLANET)"),
+    real_input("RP", D::length).above(0.0).about("planet", "polar radius (overrides PLANET)"),
+    real_input("OMEGA", D::angular_rate).about("planet", "rotation rate (overrides PLANET)"),
+    real_input("MU", D::gravitational_parameter).above(0.0).about("planet", "gravitational parameter (overrides PLANET)"),
+    real_input("J2").about("planet", "second zonal harmonic (overrides PLANET)"),
+    real_input("J3").about("planet", "third zonal harmonic (overrides PLANET)"),
+    real_input("J4").about("planet", "fourth zonal harmonic (overrides PLANET)"),
+    typed_input("GRAV", V::choice).one_of(kGravityModels).defaults("'J2'")
+        .about("planet", "gravity model: point mass, J2, or zonal harmonics J2 to J4"),
+    typed_input("ATMOS", V::choice).one_of(kAtmospheres).defaults("'US1962'")
+        .about("planet", "atmosphere model"),
+    // ---- $GENDAT: vehicle ---------------------------------------------------------------------
+    real_input("WGTSG", D::force).above(0.0).about("vehicle", "stage weight (mass x g0)"),
+    real_input("WPLD", D::force).at_least(0.0).defaults("0.0").about("vehicle", "payload weight"),
+    real_input("SREF", D::area).at_least(0.0).defaults("0.0").about("vehicle", "aerodynamic reference area"),
+    real_input("LREF", D::length).at_least(0.0).defaults("0.0").about("vehicle", "aerodynamic reference length"),
+    typed_input("AERO", V::choice).one_of(kAeroForms).defaults("'NONE'")
+        .about("vehicle", "aerodynamic coefficients: none, lift/drag/side, or axial/normal/side"),
+    typed_input("CDT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "drag coefficient tables (summed)"),
+    typed_input("CLT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "lift coefficient tables (summed)"),
+    typed_input("CYT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "side-force coefficient tables (summed)"),
+    typed_input("CAT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "axial-force coefficient tables (summed)"),
+    typed_input("CNT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "normal-force coefficient tables (summed)"),
+    real_input("ALPHA", D::angle).defaults("0.0").about("attitude", "angle of attack (constant in the phase)"),
+    real_input("BETA", D::angle).defaults("0.0").about("attitude", "sideslip angle (constant in the phase)"),
+    real_input("BNKANG", D::angle).defaults("0.0").about("attitude", "bank angle (constant in the phase)"),
+    // ---- $GENDAT: integration and output ------------------------------------------------------
+    typed_input("INTEG", V::choice).one_of(kIntegrators).defaults("'RK4'")
+        .about("integration", "integrator: Runge-Kutta 4 or Shanks 8th order (12 stages)"),
+    real_input("DT", D::time).above(0.0).defaults("1.0").about("integration", "integration step"),
+    typed_input("PRNT", V::variable).array(kMaxPrintVariables).about("output", "print list: the variables of trajectory.csv"),
+    real_input("PRNC", D::time).at_least(0.0).defaults("0.0")
+        .about("output", "print interval (0: events only); events are always printed"),
+    // ---- $SEARCH -------------------------------------------------------------------------------
+    typed_input("SRCHM", V::choice).in(G::search).at(S::group).one_of(kSearchMethods).defaults("'PGA'")
+        .about("search", "method: projected gradient, targeting only, penalty methods, or a backend"),
+    typed_input("MAXITR", V::integer).in(G::search).at(S::group).at_least(1.0).defaults("20")
+        .about("search", "maximum iterations"),
+    typed_input("OPT", V::choice).in(G::search).at(S::group).one_of(kOptimizationSenses)
+        .about("search", "maximize or minimize OPTVAR"),
+    typed_input("OPTVAR", V::variable).in(G::search).at(S::group).about("search", "the variable to optimize"),
+    real_input("OPTPH").in(G::search).at(S::group).about("search", "the event at which OPTVAR is taken"),
+    real_input("WOPT").in(G::search).at(S::group).above(0.0).defaults("1.0").about("search", "cost scale factor"),
+    typed_input("INDVR", V::input_name).in(G::search).at(S::group).array(kMaxSearchVariables)
+        .about("search", "independent variables: $GENDAT inputs, possibly indexed ('PITPC(2)')"),
+    real_input("INDPH").in(G::search).at(S::group).array(kMaxSearchVariables)
+        .about("search", "the event whose input INDVR(i) is"),
+    real_input("U").in(G::search).at(S::group).dimension_of("INDVR").array(kMaxSearchVariables)
+        .about("search", "starting value of INDVR(i) (default: the deck's value)"),
+    real_input("PERT").in(G::search).at(S::group).dimension_of("INDVR").array(kMaxSearchVariables)
+        .about("search", "finite-difference perturbation of INDVR(i)"),
+    typed_input("DEPVR", V::variable).in(G::search).at(S::group).array(kMaxSearchVariables)
+        .about("search", "constraint variables"),
+    real_input("DEPPH").in(G::search).at(S::group).array(kMaxSearchVariables)
+        .about("search", "the event at which DEPVR(j) is taken"),
+    real_input("DEPVAL").in(G::search).at(S::group).dimension_of("DEPVR").array(kMaxSearchVariables)
+        .about("search", "target value of DEPVR(j)"),
+    real_input("DEPTL").in(G::search).at(S::group).dimension_of("DEPVR").above(0.0).array(kMaxSearchVariables)
+        .about("search", "tolerance on DEPVR(j)"),
+    typed_input("IDEPVR", V::integer).in(G::search).at(S::group).within(-1.0, 1.0).array(kMaxSearchVariables)
+        .defaults("0").about("search", "constraint type: 0 equality, 1 DEPVR >= DEPVAL, -1 DEPVR <= DEPVAL"),
+    // ---- $TABLE --------------------------------------------------------------------------------
+    typed_input("NAME", V::text).in(G::table).at(S::group).about("table", "the table's name, by which inputs refer to it"),
+    typed_input("ARGS", V::variable).in(G::table).at(S::group).array(3).about("table", "one to three argument variables"),
+    real_input("X").in(G::table).at(S::group).dimension_of("ARGS", 1).array(kMaxBreakpoints)
+        .about("table", "breakpoints of the first argument, strictly increasing"),
+    real_input("Y").in(G::table).at(S::group).dimension_of("ARGS", 2).array(kMaxBreakpoints)
+        .about("table", "breakpoints of the second argument, strictly increasing"),
+    real_input("Z").in(G::table).at(S::group).dimension_of("ARGS", 3).array(kMaxBreakpoints)
+        .about("table", "breakpoints of the third argument, strictly increasing"),
+    real_input("F").in(G::table).at(S::group).array(kMaxTableValues)
+        .about("table", "values, first argument varying fastest, in the units of the quantity the table gives"),
+    typed_input("INTERP", V::choice).in(G::table).at(S::group).one_of(kInterpolations).defaults("'LINEAR'")
+        .about("table", "interpolation"),
+    typed_input("OUTSIDE", V::choice).in(G::table).at(S::group).one_of(kOutsidePolicies).defaults("'CLAMP'")
+        .about("table", "outside the breakpoints: stop with an error, hold the end value (counted), or extrapolate"),
+    typed_input("MULT", V::real_or_variable).in(G::table).at(S::group).defaults("1.0")
+        .about("table", "multiplier: a constant or a variable name"),
+});
+
+}  // namespace openpost::input::catalog

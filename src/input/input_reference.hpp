@@ -1,0 +1,29 @@
+#pragma once
+// A reference to one element of a $GENDAT input, as $SEARCH's INDVR writes it: 'PITPC(2)',
+// 'WGTSG', 'STEER(1,3)'.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "openpost/input/schema.hpp"
+
+namespace openpost::input {
+
+struct InputReference {
+  InputId input;
+  std::size_t element = 1;  // 1-based, Fortran order for 2-D inputs
+};
+
+// The reference `text` names, or nullopt if it is malformed or names no real $GENDAT input
+// (or an element the input does not have).
+[[nodiscard]] std::optional<InputReference> parse_input_reference(std::string_view text);
+
+// The name part of `text` ("PITPC" of "PITPC(2)"), for suggestions.
+[[nodiscard]] std::string reference_name(std::string_view text);
+
+// "PITPC(2)" or "WGTSG": the canonical spelling of a reference.
+[[nodiscard]] std::string format_input_reference(const InputReference& ref);
+
+}  // namespace openpost::input

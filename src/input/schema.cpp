@@ -1,0 +1,81 @@
+#include "openpost/input/schema.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "openpost/core/text.hpp"
+
+namespace openpost::input {
+
+namespace {
+
+constexpr bool names_are_unique() {
+  const auto& rows = catalog::kInputs;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    for (std::size_t j = i + 1; j < rows.size(); ++j)
+      if (rows[i].name == rows[j].name) return false;
+  return true;
+}
+static_assert(names_are_unique(), "every deck input is declared once (input_catalog.hpp)");
+
+constexpr bool dimension_sources_exist() {
+  for (const auto& row : catalog::kInputs) {
+    if (row.dimension_from.input.empty()) continue;
+    bool found = false;
+    for (const auto& other : catalog::kInputs)
+      found = found || (other.name == row.dimension_from.input && other.group == row.group);
+    if (!found) return false;
+  }
+  return true;
+}
+static_assert(dimension_sources_exist(), "dimension_of names an input of the same group");
+
+struct GroupName {
+  GroupKind kind;
+  std::string_view name;
+  std::string_view label;
+};
+constexpr std::array<GroupName, 4> kGroups = {{
+    {GroupKind::gendat, "GENDAT", "$GENDAT"},
+    {GroupKind::search, "SEARCH", "$SEARCH"},
+    {GroupKind::table, "TABLE", "$TABLE"},
+    {GroupKind::monte, "MONTE", "$MONTE"},
+}};
+
+}  // namespace
+
+std::span<const InputSpec> all_inputs() { return catalog::kInputs; }
+
+const InputSpec& input_spec(InputId id) { return catalog::kInputs.at(static_cast<std::size_t>(id)); }
+
+std::optional<InputId> find_input(GroupKind group, std::string_view name) {
+  const auto& rows = catalog::kInputs;
+  const auto it = std::find_if(rows.begin(), rows.end(), [&](const InputSpec& s) {
+    return s.group == group && equal_ignoring_case(s.name, name);
+  });
+  if (it == rows.end()) return std::nullopt;
+  return static_cast<InputId>(it - rows.begin());
+}
+
+std::vector<std::string_view> input_names(GroupKind group) {
+  std::vector<std::string_view> out;
+  for (const auto& s : catalog::kInputs)
+    if (s.group == group) out.push_back(s.name);
+  return out;
+}
+
+std::string_view group_label(GroupKind group) { return kGroups[static_cast<std::size_t>(group)].label; }
+
+std::optional<GroupKind> find_group(std::string_view name) {
+  for (const auto& g : kGroups)
+    if (equal_ignoring_case(g.name, name)) return g.kind;
+  return std::nullopt;
+}
+
+std::vector<std::string_view> group_names() {
+  std::vector<std::string_view> out;
+  for (const auto& g : kGroups) out.push_back(g.name);
+  return out;
+}
+
+}  // namespace openpost::input

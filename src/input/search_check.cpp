@@ -1,0 +1,110 @@
+// The $SEARCH problem (DECK.md section 4): independent variables name inputs of existing events
+// with a starting value; constraints and the cost name variables at existing events.
+
+#include <fmt/format.h>
+
+#include "deck_builder.hpp"
+#include "input_reference.hpp"
+#include "openpost/input/deck_messages.hpp"
+
+namespace openpost::input {
+
+namespace msg = messages;
+
+namespace {
+
+std::size_t element_count(const InputSet& values, InputId id) {
+  const InputValue* v = values.find(id);
+  return v ? v->elements.size() : 0;
+}
+
+const Phase* phase_at(const std::vector<Phase>& phases, double number) {
+  for (const Phase& p : phases)
+    if (p.event_number == number) return &p;
+  return nullptr;
+}
+
+std::string event_list(const std::vector<Phase>& phases) {
+  std::string out;
+  for (const Phase& p : phases) out += fmt::format("{}{}", out.empty() ? "" : ", ", p.event_number);
+  return fmt::format("one of the event numbers: {}", out);
+}
+
+}  // namespace
+
+void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out) {
+  const InputSet& s = search.values;
+  const auto loc_of = [&](InputId id) -> const SourceLoc& {
+    const InputValue* v = s.find(id);
+    return v ? v->loc : search.loc;
+  };
+  const auto key = [&](InputId id, std::size_t i) { return fmt::format("$SEARCH / {}({})", input_spec(id).name, i); };
+
+  // Each event number given must be an event of the deck.
+  const auto check_event = [&](InputId id, std::size_t i) -> const Phase* {
+    const std::optional<double> number = s.real(id, i);
+    if (!number) return nullptr;
+    const Phase* p = phase_at(phases, *number);
+    if (!p)
+      report(out, make_diagnostic(msg::kSearchNoSuchEvent, fmt::format("{}({})", input_spec(id).name, i), *number),
+             loc_of(id), key(id, i), event_list(phases));
+    return p;
+  };
+  // Element i of `partner` must be set wherever element i of `lead` is.
+  const auto check_partner = [&](InputId lead, InputId partner, std::size_t i) {
+    if (s.element(partner, i)) return;
+    report(out, make_diagnostic(msg::kSearchIncomplete, input_spec(lead).name, i, input_spec(partner).name, i),
+           loc_of(lead), key(lead, i), fmt::format("{}({}) as well", input_spec(partner).name, i));
+  };
+
+  constexpr InputId kIndependent = input_id("INDVR");
+  constexpr InputId kIndependentEvent = input_id("INDPH");
+  constexpr InputId kStart = input_id("U");
+  const std::size_t n_independent = element_count(s, kIndependent);
+  if (n_independent == 0 && !search.was_assigned(kIndependent))
+    report(out, make_diagnostic(msg::kSearchNoVariables), search.loc, "$SEARCH",
+           "INDVR = '<input>', ... with INDPH = <event>, ...");
+  for (std::size_t i = 1; i <= n_independent; ++i) {
+    const Scalar* name = s.element(kIndependent, i);
+    if (!name) continue;
+    check_partner(kIndependent, kIndependentEvent, i);
+    const Phase* phase = check_event(kIndependentEvent, i);
+    const auto ref = parse_input_reference(std::get<std::string>(*name));
+    if (!phase || !ref) continue;
+    const InputSpec& spec = input_spec(ref->input);
+    if (spec.scope == Scope::first_event && phase != &phases.front()) {
+      report(out, make_diagnostic(msg::kSearchInputNotAtEvent, i, std::get<std::string>(*name), phase->event_number),
+             loc_of(kIndependentEvent), key(kIndependentEvent, i), fmt::format("INDPH({}) = {}", i, phases.front().event_number));
+      continue;
+    }
+    if (!s.element(kStart, i) && !phase->inputs.real(ref->input, ref->element))
+      report(out, make_diagnostic(msg::kSearchNoStartValue, i, std::get<std::string>(*name), phase->event_number, i),
+             loc_of(kIndependent), key(kIndependent, i), fmt::format("U({}) = <starting value>", i));
+  }
+
+  constexpr InputId kConstraint = input_id("DEPVR");
+  constexpr InputId kConstraintEvent = input_id("DEPPH");
+  constexpr InputId kTarget = input_id("DEPVAL");
+  for (std::size_t j = 1; j <= element_count(s, kConstraint); ++j) {
+    if (!s.element(kConstraint, j)) continue;
+    check_partner(kConstraint, kConstraintEvent, j);
+    check_partner(kConstraint, kTarget, j);
+    check_event(kConstraintEvent, j);
+  }
+
+  constexpr InputId kSense = input_id("OPT");
+  constexpr InputId kCost = input_id("OPTVAR");
+  constexpr InputId kCostEvent = input_id("OPTPH");
+  const bool any_cost = search.was_assigned(kSense) || search.was_assigned(kCost) || search.was_assigned(kCostEvent);
+  for (InputId id : {kSense, kCost, kCostEvent}) {
+    if (!any_cost || search.was_assigned(id)) continue;
+    const InputId given = search.was_assigned(kSense) ? kSense : search.was_assigned(kCost) ? kCost : kCostEvent;
+    report(out, make_diagnostic(msg::kSearchNoObjective, input_spec(given).name, input_spec(id).name), loc_of(given),
+           fmt::format("$SEARCH / {}", input_spec(given).name), "OPT, OPTVAR and OPTPH together");
+  }
+  if (const std::optional<double> number = s.real(kCostEvent); number && !phase_at(phases, *number))
+    report(out, make_diagnostic(msg::kSearchNoSuchEvent, "OPTPH", *number), loc_of(kCostEvent), "$SEARCH / OPTPH",
+           event_list(phases));
+}
+
+}  // namespace openpost::input
