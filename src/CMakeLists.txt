@@ -1,4 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(math)
 add_subdirectory(input)
+add_subdirectory(output)
 add_subdirectory(app)

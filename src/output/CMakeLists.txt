@@ -1,0 +1,9 @@
+openpost_add_domain(output
+  SOURCES
+    atomic_file.cpp
+    columns.cpp
+    trajectory_csv.cpp
+    run_summary.cpp
+    iterations_csv.cpp
+  DEPENDS core math
+  LIBS nlohmann_json::nlohmann_json fmt::fmt)

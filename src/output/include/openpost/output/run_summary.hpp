@@ -1,0 +1,65 @@
+#pragma once
+// summary.json (DECK.md section 5, binding): the status, the units, every event that occurred
+// with its time and the print variables there, and after a search its outcome. The values are
+// SI here and written in the deck's units, keyed NAME[unit] like the CSV columns.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "openpost/core/units.hpp"
+#include "openpost/core/variables.hpp"
+
+namespace openpost::output {
+
+enum class RunStatus {
+  done,           // simulated, or the search converged (exit 0)
+  not_converged,  // the search ended without converging (exit 3)
+  aborted,        // the trajectory was aborted (exit 4)
+};
+
+struct EventRecord {
+  double number = 0.0;
+  double time_s = 0.0;
+  std::vector<std::pair<VariableId, double>> values_si;  // the print variables at the event
+};
+
+struct ConstraintRecord {
+  VariableId variable{};
+  double event = 0.0;
+  double value_si = 0.0;
+  double target_si = 0.0;
+  int type = 0;  // IDEPVR: 0 equality, 1 >=, -1 <=
+};
+
+struct IndependentRecord {
+  std::string input;  // 'PITPC(2)'
+  double event = 0.0;
+  double value_si = 0.0;
+  Dimension dimension = Dimension::dimensionless;
+};
+
+struct SearchRecord {
+  std::string method;
+  bool converged = false;
+  int iterations = 0;
+  int trajectories = 0;  // trajectories flown, nominal and perturbed
+  std::optional<std::pair<VariableId, double>> cost_si;  // OPTVAR and its final value
+  std::vector<ConstraintRecord> constraints;
+  std::vector<IndependentRecord> independents;
+};
+
+struct RunSummary {
+  RunStatus status = RunStatus::done;
+  std::string reason;  // why the run ended: "final event 100 at 30 s", "ALTMIN reached at ..."
+  std::string deck;
+  UnitSystem units = UnitSystem::metric;
+  std::vector<EventRecord> events;
+  std::optional<SearchRecord> search;
+};
+
+// The JSON text of a summary, indented by two spaces.
+[[nodiscard]] std::string summary_json(const RunSummary& summary);
+
+}  // namespace openpost::output

@@ -1,0 +1,75 @@
+#include "openpost/output/run_summary.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "openpost/output/columns.hpp"
+
+namespace openpost::output {
+
+namespace {
+
+using nlohmann::ordered_json;
+
+std::string_view status_word(RunStatus s) {
+  switch (s) {
+    case RunStatus::done: return "done";
+    case RunStatus::not_converged: return "not_converged";
+    case RunStatus::aborted: return "aborted";
+  }
+  return "done";
+}
+
+double in_units(double si, Dimension d, UnitSystem units) { return from_si(si, d, units); }
+
+ordered_json variable_values(const std::vector<std::pair<VariableId, double>>& values, UnitSystem units) {
+  ordered_json out = ordered_json::object();
+  for (const auto& [id, si] : values) out[column_name(id, units)] = in_units(si, variable_info(id).dimension, units);
+  return out;
+}
+
+ordered_json search_json(const SearchRecord& s, UnitSystem units) {
+  ordered_json out;
+  out["method"] = s.method;
+  out["converged"] = s.converged;
+  out["iterations"] = s.iterations;
+  out["trajectories_flown"] = s.trajectories;
+  if (s.cost_si) {
+    const auto& [id, si] = *s.cost_si;
+    out["cost"] = {{"variable", column_name(id, units)}, {"value", in_units(si, variable_info(id).dimension, units)}};
+  }
+  out["constraints"] = ordered_json::array();
+  for (const ConstraintRecord& c : s.constraints) {
+    const Dimension d = variable_info(c.variable).dimension;
+    const double value = in_units(c.value_si, d, units), target = in_units(c.target_si, d, units);
+    out["constraints"].push_back({{"variable", column_name(c.variable, units)},
+                                  {"event", c.event},
+                                  {"type", c.type == 0 ? "=" : c.type > 0 ? ">=" : "<="},
+                                  {"value", value},
+                                  {"target", target},
+                                  {"error", value - target}});
+  }
+  out["independent_variables"] = ordered_json::array();
+  for (const IndependentRecord& u : s.independents) {
+    const std::string_view unit = deck_unit(u.dimension, units).symbol;
+    out["independent_variables"].push_back(
+        {{"input", u.input}, {"event", u.event}, {"value", in_units(u.value_si, u.dimension, units)}, {"unit", unit}});
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string summary_json(const RunSummary& summary) {
+  ordered_json out;
+  out["status"] = status_word(summary.status);
+  out["reason"] = summary.reason;
+  out["deck"] = summary.deck;
+  out["units"] = summary.units == UnitSystem::english ? "ENGLISH" : "METRIC";
+  out["events"] = ordered_json::array();
+  for (const EventRecord& e : summary.events)
+    out["events"].push_back({{"event", e.number}, {"time[s]", e.time_s}, {"values", variable_values(e.values_si, summary.units)}});
+  if (summary.search) out["search"] = search_json(*summary.search, summary.units);
+  return out.dump(2) + "\n";
+}
+
+}  // namespace openpost::output

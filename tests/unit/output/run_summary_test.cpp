@@ -1,0 +1,56 @@
+#include "openpost/output/run_summary.hpp"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+namespace openpost::output {
+namespace {
+
+TEST(RunSummary, EventsAndSearchInTheDeckUnits) {
+  RunSummary s;
+  s.status = RunStatus::not_converged;
+  s.reason = "search: 30 iterations without converging";
+  s.deck = "ascent.deck";
+  s.units = UnitSystem::english;
+  s.events.push_back({1.0, 0.0, {{variable_id("ALTITO"), 9144.0}, {variable_id("MACH"), 0.0}}});
+  s.events.push_back({100.0, 30.0, {{variable_id("ALTITO"), 3048.0}, {variable_id("MACH"), 0.5}}});
+  SearchRecord search;
+  search.method = "PGA";
+  search.iterations = 30;
+  search.trajectories = 97;
+  search.cost_si = std::pair{variable_id("WEIGHT"), 4.4482216152605 * 1000.0};
+  search.constraints.push_back({variable_id("ALTITO"), 100.0, 3048.0, 3048.0 + 0.3048, 0});
+  search.independents.push_back({"WGTSG", 1.0, 4.4482216152605 * 2.0, Dimension::force});
+  s.search = search;
+
+  const auto j = nlohmann::json::parse(summary_json(s));
+  EXPECT_EQ(j["status"], "not_converged");
+  EXPECT_EQ(j["units"], "ENGLISH");
+  EXPECT_EQ(j["deck"], "ascent.deck");
+  ASSERT_EQ(j["events"].size(), 2u);
+  EXPECT_EQ(j["events"][1]["event"], 100.0);
+  EXPECT_EQ(j["events"][1]["time[s]"], 30.0);
+  EXPECT_DOUBLE_EQ(j["events"][0]["values"]["ALTITO[ft]"].get<double>(), 30000.0);
+  EXPECT_DOUBLE_EQ(j["events"][1]["values"]["MACH"].get<double>(), 0.5);
+  EXPECT_EQ(j["search"]["trajectories_flown"], 97);
+  EXPECT_EQ(j["search"]["cost"]["variable"], "WEIGHT[lbf]");
+  EXPECT_DOUBLE_EQ(j["search"]["cost"]["value"].get<double>(), 1000.0);
+  EXPECT_DOUBLE_EQ(j["search"]["constraints"][0]["error"].get<double>(), -1.0);  // 10000 ft vs 10001 ft
+  EXPECT_EQ(j["search"]["constraints"][0]["type"], "=");
+  EXPECT_DOUBLE_EQ(j["search"]["independent_variables"][0]["value"].get<double>(), 2.0);
+  EXPECT_EQ(j["search"]["independent_variables"][0]["unit"], "lbf");
+}
+
+TEST(RunSummary, NoSearchNoSearchKey) {
+  RunSummary s;
+  s.reason = "final event 100 at 30 s";
+  const auto j = nlohmann::json::parse(summary_json(s));
+  EXPECT_EQ(j["status"], "done");
+  EXPECT_EQ(j["units"], "METRIC");
+  EXPECT_FALSE(j.contains("search"));
+  EXPECT_TRUE(j["events"].is_array());
+}
+
+}  // namespace
+}  // namespace openpost::output

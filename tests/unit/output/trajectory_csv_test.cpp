@@ -1,0 +1,62 @@
+#include "openpost/output/trajectory_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "openpost/output/iterations_csv.hpp"
+#include "scratch_dir.hpp"
+
+namespace openpost::output {
+namespace {
+
+using test::read_text;
+using test::ScratchDir;
+
+TEST(TrajectoryCsv, HeadersCarryTheDeckUnitsAndRowsAreInThem) {
+  ScratchDir dir;
+  const auto path = dir.path() / "trajectory.csv";
+  const std::vector<VariableId> columns = {variable_id("TIME"), variable_id("ALTITO"), variable_id("GDLAT"),
+                                           variable_id("MACH"), variable_id("DYNP")};
+  TrajectoryCsv csv(path, columns, UnitSystem::english);
+  // 9144 m = 30000 ft exactly; 0.5 rad = 28.64788975654116 deg; 47.880258980335836 Pa = 1 lbf/ft^2.
+  const double event_row[] = {0.0, 9144.0, 0.0, 0.0, 0.0};
+  const double print_row[] = {0.1, 9143.9, 0.5, 0.25, 4.4482216152605 / (0.3048 * 0.3048)};
+  csv.add_row(event_row, 1.0);
+  csv.add_row(print_row, std::nullopt);
+  EXPECT_EQ(csv.rows(), 2u);
+  EXPECT_FALSE(std::filesystem::exists(path));
+  csv.commit();
+  const std::string text = read_text(path);
+  const std::string header = "TIME[s],ALTITO[ft],GDLAT[deg],MACH,DYNP[lbf/ft^2],EVENT\n";
+  ASSERT_EQ(text.substr(0, header.size()), header);
+  EXPECT_EQ(text.substr(header.size()),
+            "0,30000,0,0,0,1\n"
+            "0.1,29999.671916010495,28.64788975654116,0.25,1,\n");
+}
+
+TEST(TrajectoryCsv, MetricHeaders) {
+  ScratchDir dir;
+  TrajectoryCsv csv(dir.path() / "t.csv", {variable_id("VELR"), variable_id("DENS"), variable_id("HEATRT")},
+                    UnitSystem::metric);
+  csv.commit();
+  EXPECT_EQ(read_text(dir.path() / "t.csv"), "VELR[m/s],DENS[kg/m^3],HEATRT[W/m^2],EVENT\n");
+}
+
+TEST(TrajectoryCsv, RowOfTheWrongWidthIsAProgrammingError) {
+  ScratchDir dir;
+  TrajectoryCsv csv(dir.path() / "t.csv", {variable_id("TIME")}, UnitSystem::metric);
+  const double two[] = {1.0, 2.0};
+  EXPECT_THROW(csv.add_row(two, std::nullopt), std::logic_error);
+}
+
+TEST(IterationsCsv, OneRowPerIteration) {
+  const IterationRecord rows[] = {{0, 1.5, 0.25, 0.0, 1}, {1, 1.25, 1e-7, 0.125, 4}};
+  EXPECT_EQ(iterations_csv(rows),
+            "ITERATION,COST,CONSTRAINT_ERROR,STEP,TRAJECTORIES\n"
+            "0,1.5,0.25,0,1\n"
+            "1,1.25,1e-07,0.125,4\n");
+}
+
+}  // namespace
+}  // namespace openpost::output
