@@ -13,6 +13,8 @@ option(OPENPOST_BUILD_TESTS "Build the test suite" ON)
 option(OPENPOST_BUILD_BENCH "Build the Google Benchmark programs" ON)
 set(OPENPOST_REFDATA_DIR "${CMAKE_SOURCE_DIR}/../shared/refdata" CACHE PATH
     "Reference data written by others (NESC check cases, benchmark data); read by validation tests")
+set(OPENPOST_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH
+    "Published reference tables (numerical_data.md and its CSVs) read by the model tests")
 option(OPENPOST_REQUIRE_REFDATA "Fail (instead of skipping loudly) when reference data is absent"
        "$ENV{CI}")
 

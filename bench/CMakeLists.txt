@@ -15,3 +15,7 @@ openpost_add_bench(math
   frames_bench.cpp
   table_bench.cpp
 )
+
+openpost_add_bench(planet planet_bench.cpp DEPENDS planet)
+openpost_add_bench(atmosphere atmosphere_bench.cpp DEPENDS atmosphere math)
+openpost_add_bench(environment environment_bench.cpp DEPENDS planet atmosphere math)

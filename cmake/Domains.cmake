@@ -15,7 +15,7 @@ set(OPENPOST_DOMAIN_GRAPH
   "sim: core math integrators planet atmosphere vehicle guidance events dynamics"
   "optimize: core math sim"
   "montecarlo: core math sim"
-  "input: core math"
+  "input: core math planet atmosphere vehicle guidance integrators"
   "output: core math"
   "app: core math integrators planet atmosphere vehicle guidance events dynamics sim optimize montecarlo input output"
 )

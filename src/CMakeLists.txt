@@ -1,5 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(math)
+add_subdirectory(planet)
+add_subdirectory(atmosphere)
 add_subdirectory(input)
 add_subdirectory(output)
 add_subdirectory(app)

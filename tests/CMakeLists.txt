@@ -8,6 +8,8 @@ endfunction()
 
 add_subdirectory(unit/core)
 add_subdirectory(unit/math)
+add_subdirectory(unit/planet)
+add_subdirectory(unit/atmosphere)
 add_subdirectory(unit/input)
 add_subdirectory(unit/output)
 add_subdirectory(tools)

@@ -5,11 +5,13 @@
 #include <span>
 #include <string_view>
 
+#include "openpost/atmosphere/messages.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/input/schema.hpp"
 #include "openpost/input/syntax_messages.hpp"
 #include "openpost/math/messages.hpp"
+#include "openpost/planet/messages.hpp"
 
 namespace openpost::app {
 
@@ -150,6 +152,8 @@ std::string messages_markdown() {
   section("Deck syntax", input::kSyntaxMessages);
   section("Deck inputs and structure", input::messages::kAll);
   section("Tables", math::messages::all_messages);
+  section("Planet and gravity", planet::messages::all_messages);
+  section("Atmosphere and winds", atmosphere::messages::all_messages);
   return out;
 }
 

@@ -15,4 +15,5 @@ openpost_add_domain(input
     search_check.cpp
     deck_reader.cpp
     deck_writer.cpp
-  DEPENDS core math)
+    environment_settings.cpp
+  DEPENDS core math planet atmosphere)

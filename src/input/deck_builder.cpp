@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "openpost/input/deck_messages.hpp"
+#include "openpost/input/environment_settings.hpp"
 
 namespace openpost::input {
 
@@ -139,6 +140,15 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
 
   deck.tables = build_tables(tables, deck.phases, units, out);
   check_aerodynamics(deck.phases, out);
+  // The environment of the first phase, and of every later phase whose group changes it.
+  for (const Phase& phase : deck.phases) {
+    bool changes = &phase == &deck.phases.front();
+    for (std::size_t i = 0; i < all_inputs().size() && !changes; ++i) {
+      const std::string_view category = all_inputs()[i].category;
+      changes = (category == "planet" || category == "atmosphere") && phase.inputs.set_here(static_cast<InputId>(i));
+    }
+    if (changes && !out.has_errors()) (void)environment_settings(deck, phase, out);
+  }
   if (search) {
     check_search(*search, deck.phases, out);
     deck.search = search->values;

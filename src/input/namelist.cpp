@@ -98,14 +98,14 @@ std::string assignment_path(const Group& g, const Assignment& a) {
 
 class Parser {
  public:
-  Parser(std::vector<Token> tokens, const std::string& path, Diagnostics& out)
-      : tokens_(std::move(tokens)), path_(path), out_(out) {}
+  Parser(std::string_view text, const std::string& path, Diagnostics& out)
+      : lexer_(text), current_(lexer_.next()), after_(lexer_.next()), path_(path), out_(out) {}
 
   NamelistFile run() {
     NamelistFile file;
     file.path = path_;
     while (peek().kind != TokenKind::end_of_file) {
-      const Token& t = take();
+      const Token t = take();
       if (t.kind == TokenKind::open) {
         file.groups.push_back(parse_group(t));
       } else if (t.kind == TokenKind::stray_end) {
@@ -120,13 +120,13 @@ class Parser {
   }
 
  private:
-  const Token& peek(std::size_t ahead = 0) const {
-    return pos_ + ahead < tokens_.size() ? tokens_[pos_ + ahead] : tokens_.back();
-  }
-  // The current token; moves to the next one unless it is the end of the file.
-  const Token& take() {
-    const Token& t = tokens_[pos_];
-    if (t.kind != TokenKind::end_of_file) ++pos_;
+  // The current token (ahead = 0) or the one after it (ahead = 1), valid until the next take().
+  const Token& peek(std::size_t ahead = 0) const { return ahead == 0 ? current_ : after_; }
+  // The current token; moves to the next one.
+  Token take() {
+    Token t = current_;
+    current_ = after_;
+    after_ = lexer_.next();
     return t;
   }
 
@@ -203,7 +203,7 @@ class Parser {
   }
 
   void parse_assignment(Group& g) {
-    const Token& name = take();
+    const Token name = take();
     Assignment a;
     a.name = upper_cased(name.text);
     a.loc = loc(name);
@@ -291,7 +291,7 @@ class Parser {
 
   // One value, with its repeat count if any. Reads at least one token.
   bool parse_value(const Group& g, Assignment& a) {
-    const Token& first = peek();
+    const Token first = peek();
     Value v;
     v.loc = loc(first);
     if (first.kind == TokenKind::repeat) {
@@ -303,7 +303,7 @@ class Parser {
       }
       v.repeat = first.count;
     }
-    const Token& t = take();
+    const Token t = take();
     switch (t.kind) {
       case TokenKind::number:
         v.kind = t.is_real ? Value::Kind::real : Value::Kind::integer;
@@ -347,8 +347,9 @@ class Parser {
     return true;
   }
 
-  std::vector<Token> tokens_;
-  std::size_t pos_ = 0;
+  detail::Lexer lexer_;
+  Token current_;
+  Token after_;
   const std::string& path_;
   Diagnostics& out_;
 };
@@ -356,7 +357,7 @@ class Parser {
 }  // namespace
 
 NamelistFile parse_namelist(std::string_view text, const std::string& path, Diagnostics& out) {
-  return Parser(detail::lex_namelist(text), path, out).run();
+  return Parser(text, path, out).run();
 }
 
 }  // namespace openpost::input

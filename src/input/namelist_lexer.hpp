@@ -6,7 +6,6 @@
 
 #include <cstddef>
 #include <string_view>
-#include <vector>
 
 #include "openpost/core/diagnostic.hpp"
 
@@ -45,7 +44,39 @@ struct Token {
   std::string_view reason;    // for `error`: the second argument of the format, if it has one
 };
 
-// The tokens of `text`, always ending with one `end_of_file` token. Linear in the size of `text`.
-[[nodiscard]] std::vector<Token> lex_namelist(std::string_view text);
+// Reads `text` one token at a time; after the end, every call gives an `end_of_file` token.
+// Tokens refer to `text`, which must outlive them. Linear in the size of `text`.
+class Lexer {
+ public:
+  explicit Lexer(std::string_view text);
+  [[nodiscard]] Token next();
+
+ private:
+  char at(std::size_t k) const;
+  void step();
+  void step(std::size_t n);
+  Token start(TokenKind kind) const;
+  Token emit(Token t, std::size_t n);
+  Token error(Token t, std::size_t n, const MessageSpec& spec, std::string_view expected,
+              std::string_view reason = {});
+  void skip_comment();
+  std::size_t name_length(std::size_t from) const;
+  std::size_t opener_length(std::size_t k) const;
+  std::size_t terminator_length(std::size_t k) const;
+  std::size_t utf8_length(std::size_t k) const;
+  Token lex_stray_text();
+  Token lex_in_group(char c);
+  Token lex_string(char quote);
+  Token lex_word();
+  Token lex_logical(std::string_view word);
+  Token lex_repeat(std::string_view word);
+  Token lex_number(std::string_view word);
+
+  std::string_view s_;
+  std::size_t i_ = 0;
+  std::size_t line_ = 1;
+  std::size_t column_ = 1;
+  bool in_group_ = false;
+};
 
 }  // namespace openpost::input::detail

@@ -83,6 +83,7 @@ std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& groups
       for (std::size_t e = 0; e < value.elements.size(); ++e) {
         if (!value.elements[e]) continue;
         const std::string& table = std::get<std::string>(*value.elements[e]);
+        if (table.empty()) continue;  // '' names no table: it switches a carried one off
         const auto it = std::find(names.begin(), names.end(), table);
         const std::string key = fmt::format("{} / {}({})", phase_label(phase), spec.name, e + 1);
         if (it == names.end()) {
@@ -144,7 +145,8 @@ void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out) {
   for (const Phase& p : phases) {
     const std::string form = p.inputs.text(kAero).value_or("NONE");
     const InputId needed = form == "LIFTDRAG" ? input_id("CDT") : input_id("CAT");
-    if (form == "NONE" || !p.inputs.set_here(kAero) || p.inputs.element(needed, 1)) continue;
+    const std::optional<std::string> first_table = p.inputs.text(needed, 1);
+    if (form == "NONE" || !p.inputs.set_here(kAero) || (first_table && !first_table->empty())) continue;
     report(out, make_diagnostic(msg::kAeroTablesMissing, form, input_spec(needed).name), p.inputs.find(kAero)->loc,
            fmt::format("{} / AERO", phase_label(p)),
            fmt::format("{}(1) = '<table name>'", input_spec(needed).name));

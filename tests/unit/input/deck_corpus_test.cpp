@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
-#include <regex>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,14 +28,19 @@ struct Expected {
 
 void PrintTo(const Expected& e, std::ostream* os) { *os << e.id << " at " << e.line << ":" << e.column; }
 
+// The `! expect: ID at LINE:COL` lines of a deck.
 std::vector<Expected> expectations(const fs::path& deck) {
   std::ifstream in(deck);
-  const std::regex header(R"(^! expect: ([A-Z0-9_]+) at ([0-9]+):([0-9]+)\s*$)");
+  const std::string prefix = "! expect: ";
   std::vector<Expected> out;
-  std::smatch m;
-  for (std::string line; std::getline(in, line);)
-    if (std::regex_match(line, m, header))
-      out.push_back({m[1], std::stoul(m[2]), std::stoul(m[3])});
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(prefix, 0) != 0) continue;
+    std::istringstream fields(line.substr(prefix.size()));
+    Expected e{};
+    std::string at;
+    char colon = 0;
+    if (fields >> e.id >> at >> e.line >> colon >> e.column && at == "at" && colon == ':') out.push_back(e);
+  }
   return out;
 }
 

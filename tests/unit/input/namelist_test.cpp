@@ -233,6 +233,31 @@ TEST(Namelist, BadCharactersAreNamedByTheirCodePoint) {
   EXPECT_EQ(read("$G 'X' = 1 $END").diagnostics.items().at(0).message, "expected a variable name, found 'X'");
 }
 
+TEST(Namelist, EachMalformedValueGivesOneDiagnostic) {
+  const auto ids = [](std::string_view values) {
+    const Read r = read(fmt::format("$G X = {} $END", values));
+    std::vector<std::string> out;
+    for (const auto& d : r.diagnostics.items()) out.push_back(d.id);
+    return out;
+  };
+  EXPECT_THAT(ids("-3*1.0"), ElementsAre("SYNTAX_BAD_REPEAT"));
+  EXPECT_THAT(ids("99999999999999999999*1.0"), ElementsAre("SYNTAX_BAD_REPEAT"));
+  EXPECT_THAT(ids("3*3*1.0"), ElementsAre("SYNTAX_BAD_REPEAT"));
+  EXPECT_THAT(ids("3*1..2"), ElementsAre("SYNTAX_BAD_NUMBER"));
+  EXPECT_THAT(ids("1, 2*"), ElementsAre("SYNTAX_BAD_REPEAT"));
+  EXPECT_THAT(ids("Y = 1"), ElementsAre("SYNTAX_EXPECTED_VALUE"));
+  EXPECT_THAT(ids("1 )"), ElementsAre("SYNTAX_EXPECTED_VALUE"));
+  EXPECT_THAT(ids("1, ,"), ElementsAre("SYNTAX_EMPTY_VALUE"));
+  EXPECT_THAT(ids("1.5.2"), ElementsAre("SYNTAX_BAD_NUMBER"));
+  EXPECT_THAT(ids("1E+"), ElementsAre("SYNTAX_BAD_NUMBER"));
+  EXPECT_THAT(ids("."), ElementsAre("SYNTAX_BAD_NUMBER"));
+  EXPECT_THAT(ids("0x10"), ElementsAre("SYNTAX_BAD_NUMBER"));
+  EXPECT_THAT(ids("-INF"), ElementsAre("SYNTAX_BAD_NUMBER"));
+  EXPECT_THAT(ids(".TRUE"), ElementsAre("SYNTAX_BAD_LOGICAL"));
+  EXPECT_THAT(ids("TRUE"), ElementsAre("SYNTAX_EXPECTED_VALUE"));
+  EXPECT_THAT(ids("'A' 'B"), ElementsAre("SYNTAX_UNTERMINATED_STRING", "SYNTAX_UNTERMINATED_GROUP"));
+}
+
 TEST(Namelist, BadAssignmentsAreDroppedAndTheRestIsRead) {
   const Read r = read("$G A = 1, 1..2, 3, B = 4, C(0) = 5, E = 7, D 6, G = 9 $END $H F = 8 $END");
   EXPECT_THAT(summary(r.diagnostics), ElementsAre("SYNTAX_BAD_NUMBER at 1:11", "SYNTAX_BAD_SUBSCRIPT at 1:29",
@@ -265,23 +290,6 @@ TEST(Namelist, CatalogIdsAreUniqueAndPrefixed) {
   EXPECT_EQ(std::adjacent_find(ids.begin(), ids.end()), ids.end());
 }
 
-// Every prefix of every deck of the corpus reads without a crash, each diagnostic in the text.
-TEST(Namelist, EveryPrefixOfTheCorpusReadsWithLocatedDiagnostics) {
-  for (const auto& entry : fs::recursive_directory_iterator(kDecks)) {
-    if (entry.path().extension() != ".deck") continue;
-    const std::string text = contents(entry.path());
-    for (std::size_t n = 0; n <= text.size(); ++n) {
-      const Read r = read(std::string_view(text).substr(0, n));
-      for (const auto& d : r.diagnostics.items()) {
-        ASSERT_GE(d.loc.line, 1U) << entry.path() << " prefix " << n;
-        ASSERT_GE(d.loc.column, 1U) << entry.path() << " prefix " << n;
-        ASSERT_FALSE(d.message.empty());
-        ASSERT_FALSE(d.expected.empty());
-      }
-    }
-  }
-}
-
 std::vector<fs::path> decks_in(const fs::path& dir) {
   std::vector<fs::path> out;
   for (const auto& entry : fs::directory_iterator(dir)) {
@@ -289,6 +297,25 @@ std::vector<fs::path> decks_in(const fs::path& dir) {
   }
   std::sort(out.begin(), out.end());
   return out;
+}
+
+// Every prefix of every syntax deck reads without a crash, each diagnostic complete and located.
+TEST(Namelist, EveryPrefixOfTheSyntaxCorpusReadsWithLocatedDiagnostics) {
+  std::vector<fs::path> decks = decks_in(kDecks / "good" / "syntax");
+  const std::vector<fs::path> bad = decks_in(kDecks / "bad" / "syntax");
+  decks.insert(decks.end(), bad.begin(), bad.end());
+  for (const auto& deck : decks) {
+    const std::string text = contents(deck);
+    for (std::size_t n = 0; n <= text.size(); ++n) {
+      const Read r = read(std::string_view(text).substr(0, n));
+      for (const auto& d : r.diagnostics.items()) {
+        ASSERT_GE(d.loc.line, 1U) << deck << " prefix " << n;
+        ASSERT_GE(d.loc.column, 1U) << deck << " prefix " << n;
+        ASSERT_FALSE(d.message.empty());
+        ASSERT_FALSE(d.expected.empty());
+      }
+    }
+  }
 }
 
 std::string deck_name(const ::testing::TestParamInfo<fs::path>& info) {

@@ -220,7 +220,10 @@ TEST(TableOutOfRange, ClampHoldsBoundaryValue) {
   const auto table = Table2D::from_spec(spec_from<2>({xs, ys}, cubic_2d, Interpolation::cubic, OutOfRange::clamp));
   EXPECT_EQ(table.evaluate({-7.0, 0.4}), cubic_2d({-1.0, 0.4}));
   EXPECT_EQ(table.evaluate({9.0, 99.0}), cubic_2d({3.0, 2.6}));
-  EXPECT_EQ(table.evaluate({1.7, -1.0}), cubic_2d({1.7, 0.0}));
+  // Between breakpoints in x: the value is the table's own at the clamped y (the cubic reproduces
+  // cubic_2d there only to rounding, which differs between compilers).
+  EXPECT_EQ(table.evaluate({1.7, -1.0}), table.evaluate({1.7, 0.0}));
+  EXPECT_NEAR(table.evaluate({1.7, -1.0}), cubic_2d({1.7, 0.0}), 1e-12);
   EXPECT_EQ(table.clamp_count(), 0U);  // plain clamp does not count
   EXPECT_TRUE(std::isnan(table.evaluate({nan, 1.0})));
 }

@@ -61,6 +61,12 @@ inline constexpr MessageSpec kTableRequired{"TABLE_INPUT_MISSING", S::error, "th
 inline constexpr MessageSpec kTableDimensionConflict{"TABLE_DIMENSION_CONFLICT", S::error,
                                                      "$TABLE '{}' gives a {} for {} but a {} for {}"};
 inline constexpr MessageSpec kAeroTablesMissing{"AERO_TABLES_MISSING", S::error, "AERO = '{}' needs the coefficient tables {}"};
+// ---- environment
+inline constexpr MessageSpec kModelInputMissing{"MODEL_INPUT_MISSING", S::error, "{} = '{}' needs {}"};
+inline constexpr MessageSpec kWindFormConflict{"WIND_FORM_CONFLICT", S::error,
+                                               "the wind is given twice: as components ({}) and as speed and azimuth ({})"};
+inline constexpr MessageSpec kWindIncomplete{"WIND_INCOMPLETE", S::error, "{} is given without {}"};
+inline constexpr MessageSpec kTableArgument{"TABLE_ARGUMENT", S::error, "$TABLE '{}' is used as {}, whose argument must be {}"};
 // ---- search
 inline constexpr MessageSpec kSearchNoVariables{"SEARCH_NO_INDEPENDENT", S::error, "the $SEARCH has no independent variable (INDVR)"};
 inline constexpr MessageSpec kSearchIncomplete{"SEARCH_INCOMPLETE", S::error, "{}({}) is set but {}({}) is not"};
@@ -78,6 +84,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,
     kRepeatIncomplete, kRepeatOnlyForRepeating, kFesnMissing, kFesnNoSuchEvent, kPositionMissing,
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
+    kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
     kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent,

@@ -22,6 +22,7 @@ inline constexpr std::array<std::string_view, 4> kPlanets = {"FISHER1960", "SMIT
 inline constexpr std::array<std::string_view, 3> kGravityModels = {"POINT", "J2", "J4"};
 inline constexpr std::array<std::string_view, 6> kAtmospheres = {"NONE", "US1962", "US1976", "PATRICK1963",
                                                                  "EXPONENTIAL", "TABLE"};
+inline constexpr std::array<std::string_view, 2> kUs1962Forms = {"POST", "STANDARD"};
 inline constexpr std::array<std::string_view, 3> kAeroForms = {"NONE", "LIFTDRAG", "AXIALNORMAL"};
 inline constexpr std::array<std::string_view, 2> kIntegrators = {"RK4", "RK8"};
 inline constexpr std::array<std::string_view, 6> kSearchMethods = {"PGA", "TARGET", "STEEPEST", "CONJGRAD",
@@ -108,8 +109,35 @@ inline constexpr auto kInputs = std::to_array<InputSpec>({
     real_input("J4").about("planet", "fourth zonal harmonic (overrides PLANET)"),
     typed_input("GRAV", V::choice).one_of(kGravityModels).defaults("'J2'")
         .about("planet", "gravity model: point mass, J2, or zonal harmonics J2 to J4"),
+    // ---- $GENDAT: atmosphere and winds -------------------------------------------------------
     typed_input("ATMOS", V::choice).one_of(kAtmospheres).defaults("'US1962'")
-        .about("planet", "atmosphere model"),
+        .about("atmosphere", "atmosphere model"),
+    typed_input("ATM62", V::choice).one_of(kUs1962Forms).defaults("'POST'")
+        .about("atmosphere", "US1962 above 90 km: POST's Table IV-1 form, or the 1962 standard's own"),
+    real_input("RHO0", D::density).above(0.0).defaults("1.225")
+        .about("atmosphere", "EXPONENTIAL: density at HREF"),
+    real_input("HSCALE", D::length).above(0.0).defaults("7200.0").about("atmosphere", "EXPONENTIAL: scale height"),
+    real_input("HREF", D::length).defaults("0.0").about("atmosphere", "EXPONENTIAL: reference altitude of RHO0"),
+    real_input("TISO", D::temperature).above(0.0)
+        .about("atmosphere", "EXPONENTIAL: isothermal temperature (default: the one in hydrostatic balance with HSCALE)"),
+    real_input("CSISO", D::speed).above(0.0)
+        .about("atmosphere", "EXPONENTIAL: speed of sound (default: from TISO by the gas law)"),
+    typed_input("PREST", V::table_name).of(D::pressure).about("atmosphere", "TABLE: pressure versus ALTITO"),
+    typed_input("TEMPT", V::table_name).of(D::temperature).about("atmosphere", "TABLE: temperature versus ALTITO"),
+    typed_input("DENST", V::table_name).of(D::density)
+        .about("atmosphere", "TABLE: density versus ALTITO (default: from the gas law)"),
+    typed_input("CST", V::table_name).of(D::speed)
+        .about("atmosphere", "TABLE: speed of sound versus ALTITO (default: from the gas law)"),
+    real_input("GAMATM").above(1.0).defaults("1.4").about("atmosphere", "TABLE, EXPONENTIAL: ratio of specific heats"),
+    real_input("MOLWT").above(0.0).defaults("28.9644")
+        .about("atmosphere", "TABLE, EXPONENTIAL: molecular weight, kg/kmol"),
+    typed_input("WINDN", V::table_name).of(D::speed).about("atmosphere", "wind, North component table"),
+    typed_input("WINDE", V::table_name).of(D::speed).about("atmosphere", "wind, East component table"),
+    typed_input("WINDD", V::table_name).of(D::speed).about("atmosphere", "wind, down component table (an updraft is negative)"),
+    typed_input("WINDS", V::table_name).of(D::speed).about("atmosphere", "wind speed table (with WINDAZ)"),
+    typed_input("WINDAZ", V::table_name).of(D::angle).about("atmosphere", "wind azimuth table, clockwise from North (with WINDS)"),
+    real_input("WINDAB", D::angle).defaults("180.0")
+        .about("atmosphere", "wind azimuth bias: 180 for meteorological data (wind FROM the azimuth), 0 for vectors (TOWARD)"),
     // ---- $GENDAT: vehicle ---------------------------------------------------------------------
     real_input("WGTSG", D::force).above(0.0).about("vehicle", "stage weight (mass x g0)"),
     real_input("WPLD", D::force).at_least(0.0).defaults("0.0").about("vehicle", "payload weight"),

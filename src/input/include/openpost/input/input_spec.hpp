@@ -21,7 +21,7 @@ enum class ValueType : std::uint8_t {
   logical,           // .TRUE. / .FALSE.
   choice,            // a string from a fixed set (upper case)
   variable,          // a name of the variable dictionary (openpost vars)
-  table_name,        // the NAME of a $TABLE
+  table_name,        // the NAME of a $TABLE; '' names none (switches a carried table off)
   input_name,        // a $GENDAT input, possibly indexed: 'PITPC(2)'
   text,              // free text
   real_or_variable,  // a number, or a name of the variable dictionary (a table's MULT)

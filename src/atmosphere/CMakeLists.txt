@@ -1,0 +1,16 @@
+openpost_add_domain(atmosphere
+  SOURCES
+    # layered hydrostatics shared by the standard and Patrick AFB atmospheres
+    hydrostatics.cpp
+    # the models (manual Section IV, "Atmosphere Models")
+    us1962.cpp
+    us1976.cpp
+    us1976_thermosphere.cpp
+    us1976_thermosphere_data.cpp
+    patrick1963.cpp
+    patrick1963_data.cpp
+    simple_models.cpp
+    factory.cpp
+    # winds (Eq. IV-16 to IV-19)
+    wind.cpp
+  DEPENDS core math)

@@ -1,0 +1,28 @@
+#pragma once
+// ATMOS = 'US1976': the 1976 U.S. Standard Atmosphere (NOAA-S/T 76-1562), the atmosphere of the
+// NESC check-cases. Below 86 km: seven layers with T_M linear in geopotential altitude
+// H = r0 Z / (r0 + Z), r0 = 6356.766 km, from the geometric altitude Z; the kinetic temperature
+// is T_M M/M0 with the standard's M/M0 table between 80 and 86 km. From 86 km:
+// Us1976Thermosphere. The speed of sound is (gamma R* T / M)^(1/2) with M from the model (the
+// standard tabulates it only to 86 km); the viscosity is Sutherland's law at the kinetic T.
+
+#include "openpost/atmosphere/atmosphere.hpp"
+#include "openpost/atmosphere/hydrostatics.hpp"
+#include "openpost/atmosphere/us1976_thermosphere.hpp"
+#include "openpost/math/table.hpp"
+
+namespace openpost::atmosphere {
+
+class Us1976Atmosphere final : public Atmosphere {
+ public:
+  Us1976Atmosphere();
+
+  [[nodiscard]] AtmosphereState evaluate(double altitude_m) const override;
+
+ private:
+  GeopotentialLayers layers_;
+  math::Table1D molecular_weight_ratio_;  // M/M0 versus geometric altitude, 80-86 km
+  Us1976Thermosphere thermosphere_;
+};
+
+}  // namespace openpost::atmosphere

@@ -1,0 +1,94 @@
+#include "openpost/atmosphere/patrick1963.hpp"
+
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "openpost/atmosphere/gas.hpp"
+
+namespace openpost::atmosphere {
+
+namespace {
+
+constexpr double kPa_per_mb = 100.0;
+constexpr double kGasConstantAir_J_kg_K = kGasConstant_J_kmol_K / kSeaLevelMolecularWeight_kg_kmol;  // R*/M0
+// Eq. IV-11: g M0 r^2 / R* (K m) and r (m) of the hydrostatic exponent above 83 km.
+constexpr double kGravityConstant_K_m = 1.373301523e12;
+constexpr double kRadius_m = 6344860.0;
+constexpr double kSpeedOfSoundFactor = 20.046707;  // Eq. IV-15, m/s per K^(1/2)
+constexpr double kRegion3Base_m = 83004.0;         // Eq. IV-11, IV-12
+constexpr double kRegion3Temperature_K = 180.65;   // Eq. IV-12 region 3
+
+// Table IV-3: h_B (km) and T_MB (K), 90 to 700 km; each layer's L_m is the slope to the next
+// base. (The OCR of our copy reads L_m = 4.9 K/km from 230 km; the T_MB column, 1550.65 K at
+// 230 km and 1830.65 K at 300 km, and the 1962 standard's identical profile give 4.0.)
+constexpr std::array<std::array<double, 2>, 14> table_iv3{{{90, 180.65},
+                                                           {100, 210.65},
+                                                           {110, 260.65},
+                                                           {120, 360.65},
+                                                           {150, 960.65},
+                                                           {160, 1110.65},
+                                                           {170, 1210.65},
+                                                           {190, 1350.65},
+                                                           {230, 1550.65},
+                                                           {300, 1830.65},
+                                                           {400, 2160.65},
+                                                           {500, 2420.65},
+                                                           {600, 2590.65},
+                                                           {700, 2700.65}}};
+
+math::Table1D make_log_column(std::span<const Patrick1963Row> rows, const char* name, bool pressure) {
+  math::TableSpec spec;
+  spec.name = name;
+  spec.argument_names = {"ALTITO"};
+  spec.interpolation = math::Interpolation::cubic;
+  spec.outside = math::OutOfRange::extrapolate;  // below sea level; evaluate() takes over above
+  spec.breakpoints.emplace_back();
+  for (const Patrick1963Row& row : rows) {
+    spec.breakpoints[0].push_back(row.altitude_m);
+    spec.values.push_back(std::log(pressure ? row.pressure_mb * kPa_per_mb : row.density_kg_m3));
+  }
+  return math::Table1D::from_spec(spec);
+}
+
+GeometricLayers make_upper_layers(const Patrick1963Row& top) {
+  const double top_pressure = top.pressure_mb * kPa_per_mb;
+  const double top_temperature = top_pressure / (top.density_kg_m3 * kGasConstantAir_J_kg_K);
+  std::vector<LayerBase> bases;
+  // The reconstructed bridge: T linear from the table's top to region 3's 180.65 K.
+  bases.push_back({top.altitude_m, top_temperature,
+                   (kRegion3Temperature_K - top_temperature) / (kRegion3Base_m - top.altitude_m), top_pressure});
+  bases.push_back({kRegion3Base_m, kRegion3Temperature_K, 0.0, 0.0});
+  for (std::size_t i = 0; i < table_iv3.size(); ++i) {
+    const auto& row = table_iv3[i];
+    const double lapse_K_km =
+        i + 1 < table_iv3.size() ? (table_iv3[i + 1][1] - row[1]) / (table_iv3[i + 1][0] - row[0]) : 0.0;
+    bases.push_back({row[0] * 1000.0, row[1], lapse_K_km / 1000.0, 0.0});
+  }
+  return GeometricLayers(std::move(bases), kRadius_m, kGravityConstant_K_m / (kRadius_m * kRadius_m));
+}
+
+AtmosphereState state(double pressure, double density, double temperature) {
+  return {pressure, density, temperature, kSpeedOfSoundFactor * std::sqrt(temperature),
+          sutherland_viscosity_Pa_s(temperature)};
+}
+
+}  // namespace
+
+Patrick1963Atmosphere::Patrick1963Atmosphere(std::span<const Patrick1963Row> rows)
+    : log_pressure_(make_log_column(rows, "PATRICK1963 ln p", true)),
+      log_density_(make_log_column(rows, "PATRICK1963 ln rho", false)),
+      table_top_m_(rows.back().altitude_m),
+      upper_(make_upper_layers(rows.back())) {}
+
+AtmosphereState Patrick1963Atmosphere::evaluate(double altitude_m) const {
+  if (altitude_m <= table_top_m_) {
+    const double pressure = std::exp(log_pressure_.interpolate({altitude_m}));
+    const double density = std::exp(log_density_.interpolate({altitude_m}));
+    return state(pressure, density, pressure / (density * kGasConstantAir_J_kg_K));
+  }
+  const TemperaturePressure tp = upper_.at(altitude_m);
+  return state(tp.pressure_Pa, gas_density_kg_m3(tp.pressure_Pa, tp.temperature_K), tp.temperature_K);  // Eq. IV-13
+}
+
+}  // namespace openpost::atmosphere

@@ -1,0 +1,172 @@
+#include "openpost/input/environment_settings.hpp"
+
+#include <fmt/format.h>
+
+#include "deck_builder.hpp"
+#include "openpost/atmosphere/factory.hpp"
+#include "openpost/input/deck_messages.hpp"
+#include "openpost/planet/presets.hpp"
+
+namespace openpost::input {
+
+namespace msg = messages;
+
+namespace {
+
+std::string key(const Phase& p, std::string_view input) {
+  return fmt::format("$GENDAT (event {}) / {}", p.event_number, input);
+}
+
+const SourceLoc& loc_of(const Phase& p, InputId id) {
+  const InputValue* v = p.inputs.find(id);
+  return v ? v->loc : p.loc;
+}
+
+// Whether a table input names a table: '' switches a carried table off.
+bool names_table(const Phase& p, InputId id) {
+  const std::optional<std::string> name = p.inputs.text(id);
+  return name && !name->empty();
+}
+
+class Builder {
+ public:
+  Builder(const Deck& deck, const Phase& phase, Diagnostics& out) : deck_(deck), phase_(phase), out_(out) {}
+
+  planet::PlanetConstants planet() {
+    planet::PlanetConstants c = *planet::planet_preset(phase_.inputs.text(input_id("PLANET")).value_or("FISHER1960"));
+    const auto override_with = [&](std::string_view name, double& field) {
+      if (const auto v = phase_.inputs.real(*find_input(GroupKind::gendat, name))) field = *v;
+    };
+    override_with("RE", c.equatorial_radius_m);
+    override_with("RP", c.polar_radius_m);
+    override_with("OMEGA", c.rotation_rate_rad_s);
+    override_with("MU", c.mu_m3_s2);
+    override_with("J2", c.j2);
+    override_with("J3", c.j3);
+    override_with("J4", c.j4);
+    const Diagnostics problems = planet::validate(c);
+    for (Diagnostic d : problems.items())
+      report(out_, std::move(d), loc_of(phase_, input_id("PLANET")), key(phase_, "PLANET"),
+             "a planet with RE >= RP > 0 and MU > 0 (PLANET and RE RP OMEGA MU J2 J3 J4)");
+    return c;
+  }
+
+  planet::GravitySettings gravity() {
+    return *planet::gravity_settings_named(phase_.inputs.text(input_id("GRAV")).value_or("J2"));
+  }
+
+  atmosphere::AtmosphereSettings atmosphere() {
+    const std::string name = phase_.inputs.text(input_id("ATMOS")).value_or("US1962");
+    Diagnostics ignored;  // the name is one of the schema's choices, which are the model's names
+    atmosphere::AtmosphereSettings s = *atmosphere::atmosphere_settings_for(name, ignored);
+    if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s))
+      if (phase_.inputs.text(input_id("ATM62")) == "STANDARD")
+        us62->thermosphere = atmosphere::Us1962Thermosphere::standard_geometric;
+    if (auto* e = std::get_if<atmosphere::ExponentialSettings>(&s)) {
+      e->reference_density_kg_m3 = *phase_.inputs.real(input_id("RHO0"));
+      e->scale_height_m = *phase_.inputs.real(input_id("HSCALE"));
+      e->reference_altitude_m = *phase_.inputs.real(input_id("HREF"));
+      e->temperature_K = phase_.inputs.real(input_id("TISO"));
+      e->speed_of_sound_m_s = phase_.inputs.real(input_id("CSISO"));
+      e->gamma = *phase_.inputs.real(input_id("GAMATM"));
+      e->molecular_weight_kg_kmol = *phase_.inputs.real(input_id("MOLWT"));
+    }
+    if (auto* t = std::get_if<atmosphere::TableAtmosphereSettings>(&s)) {
+      const auto pressure = table(input_id("PREST"), "ALTITO");
+      const auto temperature = table(input_id("TEMPT"), "ALTITO");
+      if (!names_table(phase_, input_id("PREST")) || !names_table(phase_, input_id("TEMPT")))
+        report(out_, make_diagnostic(msg::kModelInputMissing, "ATMOS", "TABLE", "PREST and TEMPT"),
+               loc_of(phase_, input_id("ATMOS")), key(phase_, "ATMOS"), "PREST = '<table>', TEMPT = '<table>'");
+      if (pressure) t->pressure_Pa = *pressure;
+      if (temperature) t->temperature_K = *temperature;
+      t->density_kg_m3 = table(input_id("DENST"), "ALTITO");
+      t->speed_of_sound_m_s = table(input_id("CST"), "ALTITO");
+      t->gamma = *phase_.inputs.real(input_id("GAMATM"));
+      t->molecular_weight_kg_kmol = *phase_.inputs.real(input_id("MOLWT"));
+    }
+    return s;
+  }
+
+  atmosphere::WindSettings wind() {
+    const InputId north = input_id("WINDN"), east = input_id("WINDE"), down = input_id("WINDD");
+    const InputId speed = input_id("WINDS"), azimuth = input_id("WINDAZ");
+    const auto given = [&](InputId id) { return names_table(phase_, id); };
+    const bool components = given(north) || given(east);
+    const bool polar = given(speed) || given(azimuth);
+    if (components && polar) {
+      const InputId later = given(speed) ? speed : azimuth;
+      report(out_, make_diagnostic(msg::kWindFormConflict, "WINDN, WINDE", "WINDS, WINDAZ"), loc_of(phase_, later),
+             key(phase_, input_spec(later).name), "one form of the wind");
+      return atmosphere::CalmWindSettings{};
+    }
+    if (polar) {
+      if (!given(speed) || !given(azimuth)) {
+        const InputId present = given(speed) ? speed : azimuth;
+        const InputId missing = present == speed ? azimuth : speed;
+        report(out_, make_diagnostic(msg::kWindIncomplete, input_spec(present).name, input_spec(missing).name),
+               loc_of(phase_, present), key(phase_, input_spec(present).name), "WINDS and WINDAZ together");
+        return atmosphere::CalmWindSettings{};
+      }
+      atmosphere::WindSpeedAzimuthSettings w;
+      w.speed_m_s = table(speed, {}).value_or(math::TableSpec{});
+      w.azimuth_rad = table(azimuth, {}).value_or(math::TableSpec{});
+      w.down_m_s = table(down, {});
+      w.azimuth_bias_rad = *phase_.inputs.real(input_id("WINDAB"));
+      return w;
+    }
+    if (components || given(down)) {
+      atmosphere::WindComponentSettings w;
+      w.north_m_s = table(north, {});
+      w.east_m_s = table(east, {});
+      w.down_m_s = table(down, {});
+      return w;
+    }
+    return atmosphere::CalmWindSettings{};
+  }
+
+ private:
+  // The table an input names (validated by the deck builder), checking its argument if one is
+  // required.
+  std::optional<math::TableSpec> table(InputId id, std::string_view required_argument) {
+    const std::optional<std::string> name = phase_.inputs.text(id);
+    if (!name || name->empty()) return std::nullopt;
+    const DeckTable* t = deck_.find_table(*name);
+    if (!t) return std::nullopt;
+    const bool argument_ok = t->arguments.size() == 1 &&
+                             (required_argument.empty() || variable_info(t->arguments[0]).name == required_argument);
+    if (!argument_ok) {
+      report(out_,
+             make_diagnostic(msg::kTableArgument, t->spec.name, input_spec(id).name,
+                             required_argument.empty() ? "a single variable" : required_argument),
+             loc_of(phase_, id), key(phase_, input_spec(id).name),
+             fmt::format("ARGS = '{}'", required_argument.empty() ? "ALTITO" : required_argument));
+      return std::nullopt;
+    }
+    return t->spec;
+  }
+
+  const Deck& deck_;
+  const Phase& phase_;
+  Diagnostics& out_;
+};
+
+}  // namespace
+
+std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const Phase& phase, Diagnostics& out) {
+  const std::size_t errors = out.error_count();
+  Builder b(deck, phase, out);
+  EnvironmentSettings s{b.planet(), b.gravity(), b.atmosphere(), b.wind()};
+  if (out.error_count() != errors) return std::nullopt;
+  Diagnostics model_problems;
+  if (!atmosphere::validate_atmosphere(s.atmosphere, model_problems))
+    for (Diagnostic d : model_problems.items())
+      report(out, std::move(d), loc_of(phase, input_id("ATMOS")), key(phase, "ATMOS"), "a valid atmosphere");
+  model_problems = Diagnostics{};
+  if (!atmosphere::make_wind(s.wind, model_problems))
+    for (Diagnostic d : model_problems.items())
+      report(out, std::move(d), phase.loc, key(phase, "WINDN"), "wind tables of one and the same argument");
+  if (out.error_count() != errors) return std::nullopt;
+  return s;
+}
+
+}  // namespace openpost::input

@@ -1,0 +1,111 @@
+// A phase's deck inputs become the planet, gravity, atmosphere and wind models' own settings.
+
+#include "openpost/input/environment_settings.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <numbers>
+
+#include "openpost/atmosphere/factory.hpp"
+#include "openpost/atmosphere/gas.hpp"
+#include "openpost/input/deck_reader.hpp"
+#include "openpost/planet/presets.hpp"
+
+namespace openpost::input {
+namespace {
+
+namespace fs = std::filesystem;
+
+Deck read_good(const std::string& name) {
+  Diagnostics d;
+  auto deck = read_deck((fs::path(OPENPOST_TEST_DECKS_DIR) / "good" / name).string(), d);
+  EXPECT_TRUE(deck.has_value());
+  return deck.value_or(Deck{});
+}
+
+std::vector<std::string_view> choices_of(std::string_view input) {
+  const auto& c = input_spec(*find_input(GroupKind::gendat, input)).choices;
+  return {c.begin(), c.end()};
+}
+
+TEST(EnvironmentSettings, DeckChoicesAreTheModelsNames) {
+  const auto planets = planet::planet_preset_names();
+  const auto gravity = planet::gravity_model_names();
+  const auto atmospheres = atmosphere::atmosphere_names();
+  EXPECT_EQ(choices_of("PLANET"), std::vector<std::string_view>(planets.begin(), planets.end()));
+  EXPECT_EQ(choices_of("GRAV"), std::vector<std::string_view>(gravity.begin(), gravity.end()));
+  EXPECT_EQ(choices_of("ATMOS"), std::vector<std::string_view>(atmospheres.begin(), atmospheres.end()));
+}
+
+TEST(EnvironmentSettings, SchemaDefaultsAreTheModelsDefaults) {
+  const InputSet none;
+  const atmosphere::ExponentialSettings exponential;
+  EXPECT_EQ(*none.real(input_id("RHO0")), exponential.reference_density_kg_m3);
+  EXPECT_EQ(*none.real(input_id("HSCALE")), exponential.scale_height_m);
+  EXPECT_EQ(*none.real(input_id("HREF")), exponential.reference_altitude_m);
+  EXPECT_EQ(*none.real(input_id("GAMATM")), atmosphere::kAirSpecificHeatRatio);
+  EXPECT_EQ(*none.real(input_id("MOLWT")), atmosphere::kSeaLevelMolecularWeight_kg_kmol);
+  EXPECT_DOUBLE_EQ(*none.real(input_id("WINDAB")), atmosphere::kMeteorologicalAzimuthBias_rad);
+  EXPECT_EQ(*none.text(input_id("PLANET")), planet::planet_preset_names().front());  // POST's default
+}
+
+TEST(EnvironmentSettings, NescCase6IsWgs84WithJ2AndThe1976Atmosphere) {
+  const Deck deck = read_good("nesc_case6_english.deck");
+  Diagnostics d;
+  const auto env = environment_settings(deck, deck.phases[0], d);
+  ASSERT_TRUE(env.has_value());
+  EXPECT_EQ(env->planet.equatorial_radius_m, planet::kWgs84.equatorial_radius_m);
+  EXPECT_EQ(env->planet.j2, planet::kWgs84.j2);
+  EXPECT_EQ(std::get<planet::ZonalGravitySettings>(env->gravity).max_degree, 2);
+  EXPECT_EQ(atmosphere::atmosphere_name(env->atmosphere), "US1976");
+  EXPECT_TRUE(std::holds_alternative<atmosphere::CalmWindSettings>(env->wind));
+}
+
+TEST(EnvironmentSettings, OverridesReplacePresetValuesInDeckUnits) {
+  const std::string text =
+      "$GENDAT UNITS = 'ENGLISH', PLANET = 'SPHERE', RE = 1.1E7, RP = 1.1E7, MU = 1.5E15, OMEGA = 0.01,\n"
+      "  GRAV = 'POINT', ATMOS = 'EXPONENTIAL', RHO0 = 0.0002, HSCALE = 36000.0,\n"
+      "  GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 1 $END\n";
+  Diagnostics d;
+  const auto deck = read_deck_text(text, "mars_like.deck", d);
+  ASSERT_TRUE(deck.has_value()) << (d.empty() ? "" : format_diagnostic(d.items().front()));
+  const auto env = environment_settings(*deck, deck->phases[0], d);
+  ASSERT_TRUE(env.has_value());
+  EXPECT_DOUBLE_EQ(env->planet.equatorial_radius_m, 1.1e7 * 0.3048);
+  EXPECT_DOUBLE_EQ(env->planet.mu_m3_s2, 1.5e15 * 0.3048 * 0.3048 * 0.3048);
+  EXPECT_DOUBLE_EQ(env->planet.rotation_rate_rad_s, 0.01 * std::numbers::pi / 180.0);  // OMEGA in deg/s
+  EXPECT_EQ(env->planet.j2, 0.0);                                                      // SPHERE's
+  EXPECT_TRUE(std::holds_alternative<planet::PointMassGravitySettings>(env->gravity));
+  const auto& e = std::get<atmosphere::ExponentialSettings>(env->atmosphere);
+  EXPECT_DOUBLE_EQ(e.reference_density_kg_m3, 0.0002 * 515.3788183931961);  // slug/ft^3
+  EXPECT_DOUBLE_EQ(e.scale_height_m, 36000.0 * 0.3048);
+  EXPECT_FALSE(e.temperature_K.has_value());
+}
+
+TEST(EnvironmentSettings, WindsAndTabulatedAtmospherePerPhase) {
+  const Deck deck = read_good("wind_and_table_atmosphere.deck");
+  Diagnostics d;
+  const auto first = environment_settings(deck, deck.phases[0], d);
+  ASSERT_TRUE(first.has_value());
+  const auto& w = std::get<atmosphere::WindSpeedAzimuthSettings>(first->wind);
+  EXPECT_DOUBLE_EQ(w.speed_m_s.values[0], 20.0 * 0.3048);
+  EXPECT_DOUBLE_EQ(w.azimuth_rad.values[0], 1.5 * std::numbers::pi);  // 270 deg: from the west
+  EXPECT_DOUBLE_EQ(w.azimuth_bias_rad, std::numbers::pi);              // meteorological default
+  EXPECT_EQ(w.speed_m_s.argument_names, std::vector<std::string>{"ALTITO"});
+  // Event 2 switches the speed/azimuth wind off ('') and gives a North component instead, and
+  // flies a tabulated atmosphere.
+  const auto second = environment_settings(deck, deck.phases[1], d);
+  ASSERT_TRUE(second.has_value());
+  const auto& c = std::get<atmosphere::WindComponentSettings>(second->wind);
+  ASSERT_TRUE(c.north_m_s.has_value());
+  EXPECT_FALSE(c.east_m_s.has_value());
+  const auto& t = std::get<atmosphere::TableAtmosphereSettings>(second->atmosphere);
+  EXPECT_DOUBLE_EQ(t.pressure_Pa.values[0], 2116.2 * 47.88025898033584);  // lbf/ft^2
+  EXPECT_DOUBLE_EQ(t.temperature_K.values[0], 518.7 * 5.0 / 9.0);          // degR
+  EXPECT_DOUBLE_EQ(t.pressure_Pa.breakpoints[0][1], 5.0e4 * 0.3048);
+  EXPECT_TRUE(d.empty());
+}
+
+}  // namespace
+}  // namespace openpost::input
