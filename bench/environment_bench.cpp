@@ -1,8 +1,9 @@
 // One environment evaluation as the equations of motion will make it at every stage (issue 3's
-// target: under 150 ns): where the vehicle is over the oblate planet (planet_position: both
-// latitudes, longitudes, radial altitude and geodetic height), J2-J4 gravity, the 1976 standard
-// atmosphere at the geodetic height, and a wind from North/East component tables of altitude
-// turned to inertial axes with the air-relative velocity (Eqs. IV-17, IV-18). Positions are 1024
+// target: under 150 ns): the geodetic height (exact, without the arctangent of the latitude),
+// J2-J4 gravity, the 1976 standard atmosphere at that height, the geographic frame from the
+// position, and a wind from North/East component tables of altitude turned to inertial axes with
+// the air-relative velocity (Eqs. IV-17, IV-18). The angles (latitudes, longitudes) are output
+// quantities, computed at print and event times (BM_PlanetPosition in planet_bench.cpp). Positions are 1024
 // pseudo-random points from 0 to 120 km over the whole globe, cycled, as in planet_bench.cpp.
 
 #include <array>
@@ -17,7 +18,6 @@
 #include "openpost/math/frames.hpp"
 #include "openpost/planet/geodetic.hpp"
 #include "openpost/planet/gravity_field.hpp"
-#include "openpost/planet/planet_position.hpp"
 #include "openpost/planet/presets.hpp"
 
 namespace {
@@ -49,8 +49,7 @@ math::TableSpec wind_table(const char* name, double low_m_s, double high_m_s) {
 
 void BM_EnvironmentEvaluation(benchmark::State& state) {
   const planet::Spheroid shape(planet::kWgs84);
-  const double omega = planet::kWgs84.rotation_rate_rad_s;
-  const Vec3 omega_I(0.0, 0.0, omega);
+  const Vec3 omega_I(0.0, 0.0, planet::kWgs84.rotation_rate_rad_s);
   const planet::GravityField gravity = planet::make_gravity_field(planet::ZonalGravitySettings{4}, planet::kSmithsonian);
   const auto air = atmosphere::make_atmosphere(atmosphere::Us1976Settings{});
   atmosphere::WindComponentSettings wind_settings;
@@ -62,12 +61,12 @@ void BM_EnvironmentEvaluation(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Vec3& r_I = points[i];
-    const planet::PlanetPosition where = planet::planet_position(shape, omega, r_I, 100.0);
+    const planet::GeodeticNormal normal = planet::geodetic_normal(shape, std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y()), r_I.z());
     const Vec3 g_I = planet::gravity_acceleration_I(gravity, r_I);
-    const atmosphere::AtmosphereState state_air = air->evaluate(where.geodetic_height_m);
-    const openpost::Mat3 C_GI = math::make_C_GI(where.geocentric_lat_rad, where.inertial_lon_rad);
+    const atmosphere::AtmosphereState state_air = air->evaluate(normal.height_m);
+    const openpost::Mat3 C_GI = math::make_C_GI(r_I);
     const Vec3 v_rel_I = atmosphere::air_relative_velocity_I(
-        v_I, r_I, omega_I, atmosphere::wind_I(wind.wind_G(where.geodetic_height_m), C_GI));
+        v_I, r_I, omega_I, atmosphere::wind_I(wind.wind_G(normal.height_m), C_GI));
     benchmark::DoNotOptimize(g_I);
     benchmark::DoNotOptimize(state_air);
     benchmark::DoNotOptimize(v_rel_I);

@@ -37,14 +37,28 @@ Mat3 make_C_BL(const InertialEulerAngles& angles) {
   return C;
 }
 
-Mat3 make_C_GI(double geocentric_lat_rad, double inertial_lon_rad) {
-  const double sp = std::sin(geocentric_lat_rad), cp = std::cos(geocentric_lat_rad);
-  const double st = std::sin(inertial_lon_rad), ct = std::cos(inertial_lon_rad);
+namespace {
+Mat3 C_GI_from(double sp, double cp, double st, double ct) {
   Mat3 C;  // Eq. III-6
   C << -sp * ct, -sp * st, cp,
        -st, ct, 0.0,
        -cp * ct, -cp * st, -sp;
   return C;
+}
+}  // namespace
+
+Mat3 make_C_GI(double geocentric_lat_rad, double inertial_lon_rad) {
+  return C_GI_from(std::sin(geocentric_lat_rad), std::cos(geocentric_lat_rad), std::sin(inertial_lon_rad),
+                   std::cos(inertial_lon_rad));
+}
+
+Mat3 make_C_GI(const Vec3& r_I) {
+  // sqrt of the sum of squares, not std::hypot: no overflow is possible at planetary distances,
+  // and hypot's care costs more than the rest of the matrix.
+  const double rho = std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y());
+  const double r = std::sqrt(rho * rho + r_I.z() * r_I.z());
+  if (rho == 0.0) return C_GI_from(r_I.z() < 0.0 ? -1.0 : 1.0, 0.0, 0.0, 1.0);  // over a pole: longitude 0
+  return C_GI_from(r_I.z() / r, rho / r, r_I.y() / rho, r_I.x() / rho);
 }
 
 Mat3 make_C_BG(const RelativeEulerAngles& angles) {

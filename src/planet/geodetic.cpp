@@ -17,12 +17,14 @@ constexpr double sq(double x) { return x * x; }
 // in the cube, u + v and k written without subtraction, w clamped at 0) follow C. F. F. Karney's
 // GeographicLib, class Geocentric (MIT licence), which documents them. The height is measured
 // to the foot of the normal (below), not by Vermeille's formula.
-LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z_m) {
+GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m) {
   const double a = shape.equatorial_radius_m();
   const double e2 = shape.eccentricity_squared();
   const double e2m = shape.axis_ratio_squared();
-  if (e2 == 0.0)  // a sphere: the normal is the radius (at the centre, any direction; 0 chosen)
-    return {std::atan2(z_m, rho_m), std::sqrt(sq(rho_m) + sq(z_m)) - a};
+  if (e2 == 0.0) {  // a sphere: the normal is the radius (at the centre, any direction; x chosen)
+    const double r = std::sqrt(sq(rho_m) + sq(z_m));
+    return r > 0.0 ? GeodeticNormal{z_m / r, rho_m / r, r - a} : GeodeticNormal{0.0, 1.0, -a};
+  }
 
   const double e4 = e2 * e2;
   const double inv_a = 1.0 / a;  // one division instead of two (and no loss of accuracy measured)
@@ -36,7 +38,8 @@ LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z
     // on the side of z's sign bit is returned. tan phi = sqrt((e^4 - p) / ((1 - e^2) p)).
     const double zz = std::sqrt((e4 - p) / e2m);
     const double xx = std::sqrt(p);
-    return {std::copysign(std::atan2(zz, xx), z_m), -a * e2m * std::sqrt(sq(xx) + sq(zz)) / e2};
+    const double hyp_xz = std::sqrt(sq(xx) + sq(zz));
+    return {std::copysign(zz / hyp_xz, z_m), xx / hyp_xz, -a * e2m * hyp_xz / e2};
   }
 
   const double s_r3 = 0.25 * e4 * p * q;  // Vermeille's s times r^3: no division by r
@@ -69,8 +72,12 @@ LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z
   const double hyp = std::sqrt(sq(tan_num) + sq(tan_den));
   const double sin_phi = tan_num / hyp;
   const double cos_phi = tan_den / hyp;
-  return {std::atan2(tan_num, tan_den),
-          rho_m * cos_phi + z_m * sin_phi - a * std::sqrt(1.0 - e2 * sq(sin_phi))};
+  return {sin_phi, cos_phi, rho_m * cos_phi + z_m * sin_phi - a * std::sqrt(1.0 - e2 * sq(sin_phi))};
+}
+
+LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z_m) {
+  const GeodeticNormal n = geodetic_normal(shape, rho_m, z_m);
+  return {std::atan2(n.sin_lat, n.cos_lat), n.height_m};
 }
 
 GeodeticPosition geodetic_from_r_E(const Spheroid& shape, const Vec3& r_E) {

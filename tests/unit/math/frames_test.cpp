@@ -76,6 +76,17 @@ TEST(Frames, InertialToGeographicIsNorthEastDown) {
   EXPECT_LT((C * Vec3::UnitY() - Vec3::UnitY()).norm(), kTol);
 }
 
+TEST(Frames, GeographicFrameFromThePositionItself) {
+  for (double lat : {-89.0 * kDeg, -45.0 * kDeg, 0.0, 10.0 * kDeg, 60.0 * kDeg})
+    for (double lon : angle_grid_rad()) {
+      const Vec3 r_I = 6.4e6 * Vec3(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat));
+      EXPECT_LT(max_abs_diff(make_C_GI(r_I), make_C_GI(lat, lon)), 4 * kTol);
+    }
+  // Over the north pole the longitude is taken as 0: North is -x_I, down is -z_I.
+  const Mat3 C = make_C_GI(Vec3(0.0, 0.0, 7e6));
+  EXPECT_LT(max_abs_diff(C, make_C_GI(kHalfPi, 0.0)), kTol);
+}
+
 TEST(Frames, GeographicToBodyIsYawPitchRoll) {
   for (double yaw : angle_grid_rad())
     for (double pitch : {-89.0 * kDeg, -30.0 * kDeg, 0.0, 45.0 * kDeg, 90.0 * kDeg})

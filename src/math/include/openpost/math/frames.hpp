@@ -33,6 +33,10 @@ namespace openpost::math {
 // [IG], Eq. III-6: inertial to geographic, from the geocentric latitude and inertial longitude.
 [[nodiscard]] Mat3 make_C_GI(double geocentric_lat_rad, double inertial_lon_rad);
 
+// The same from the inertial position itself, without trigonometric functions (sin and cos of the
+// latitude and longitude are ratios of the position's components); over a pole, longitude 0.
+[[nodiscard]] Mat3 make_C_GI(const Vec3& r_I);
+
 // [GB], Eq. III-7: geographic to body, from the relative Euler angles (yaw, pitch, roll).
 [[nodiscard]] Mat3 make_C_BG(const RelativeEulerAngles& angles);
 

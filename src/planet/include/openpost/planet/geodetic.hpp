@@ -35,6 +35,15 @@ struct LatitudeHeight {
 };
 [[nodiscard]] LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z_m);
 
+// The same solution without the arctangent, for the equations of motion: the sine and cosine of
+// the geodetic latitude (the direction of the normal) and the height along it.
+struct GeodeticNormal {
+  double sin_lat = 0.0;
+  double cos_lat = 1.0;
+  double height_m = 0.0;
+};
+[[nodiscard]] GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m);
+
 // Planet-fixed position r_E to geodetic coordinates (exact); the longitude is in (-pi, pi].
 [[nodiscard]] GeodeticPosition geodetic_from_r_E(const Spheroid& shape, const Vec3& r_E);
 
