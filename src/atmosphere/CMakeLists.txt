@@ -2,6 +2,7 @@ openpost_add_domain(atmosphere
   SOURCES
     # layered hydrostatics shared by the standard and Patrick AFB atmospheres
     hydrostatics.cpp
+    thermosphere_1962.cpp
     # the models (manual Section IV, "Atmosphere Models")
     us1962.cpp
     us1976.cpp

@@ -1,5 +1,7 @@
 #include "openpost/atmosphere/factory.hpp"
 
+#include "openpost/core/text.hpp"
+
 #include <array>
 #include <cmath>
 #include <string>
@@ -23,15 +25,6 @@ namespace {
 
 constexpr std::array<std::string_view, 6> names{"NONE", "US1962", "US1976", "PATRICK1963", "EXPONENTIAL", "TABLE"};
 static_assert(names.size() == std::variant_size_v<AtmosphereSettings>);
-
-bool equal_ignoring_case(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c; };
-    if (lower(a[i]) != lower(b[i])) return false;
-  }
-  return true;
-}
 
 // Every alternative, default-constructed, in variant order.
 template <std::size_t... I>

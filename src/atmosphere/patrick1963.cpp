@@ -1,5 +1,7 @@
 #include "openpost/atmosphere/patrick1963.hpp"
 
+#include "thermosphere_1962.hpp"
+
 #include <array>
 #include <cmath>
 #include <vector>
@@ -19,23 +21,6 @@ constexpr double kSpeedOfSoundFactor = 20.046707;  // Eq. IV-15, m/s per K^(1/2)
 constexpr double kRegion3Base_m = 83004.0;         // Eq. IV-11, IV-12
 constexpr double kRegion3Temperature_K = 180.65;   // Eq. IV-12 region 3
 
-// Table IV-3: h_B (km) and T_MB (K), 90 to 700 km; each layer's L_m is the slope to the next
-// base. (The OCR of our copy reads L_m = 4.9 K/km from 230 km; the T_MB column, 1550.65 K at
-// 230 km and 1830.65 K at 300 km, and the 1962 standard's identical profile give 4.0.)
-constexpr std::array<std::array<double, 2>, 14> table_iv3{{{90, 180.65},
-                                                           {100, 210.65},
-                                                           {110, 260.65},
-                                                           {120, 360.65},
-                                                           {150, 960.65},
-                                                           {160, 1110.65},
-                                                           {170, 1210.65},
-                                                           {190, 1350.65},
-                                                           {230, 1550.65},
-                                                           {300, 1830.65},
-                                                           {400, 2160.65},
-                                                           {500, 2420.65},
-                                                           {600, 2590.65},
-                                                           {700, 2700.65}}};
 
 math::Table1D make_log_column(std::span<const Patrick1963Row> rows, const char* name, bool pressure) {
   math::TableSpec spec;
@@ -59,12 +44,8 @@ GeometricLayers make_upper_layers(const Patrick1963Row& top) {
   bases.push_back({top.altitude_m, top_temperature,
                    (kRegion3Temperature_K - top_temperature) / (kRegion3Base_m - top.altitude_m), top_pressure});
   bases.push_back({kRegion3Base_m, kRegion3Temperature_K, 0.0, 0.0});
-  for (std::size_t i = 0; i < table_iv3.size(); ++i) {
-    const auto& row = table_iv3[i];
-    const double lapse_K_km =
-        i + 1 < table_iv3.size() ? (table_iv3[i + 1][1] - row[1]) / (table_iv3[i + 1][0] - row[0]) : 0.0;
-    bases.push_back({row[0] * 1000.0, row[1], lapse_K_km / 1000.0, 0.0});
-  }
+  const std::vector<LayerBase> above_90_km = detail::thermosphere_1962_layers();  // Table IV-3
+  bases.insert(bases.end(), above_90_km.begin(), above_90_km.end());
   return GeometricLayers(std::move(bases), kRadius_m, kGravityConstant_K_m / (kRadius_m * kRadius_m));
 }
 

@@ -1,5 +1,7 @@
 #include "openpost/atmosphere/us1962.hpp"
 
+#include "thermosphere_1962.hpp"
+
 #include <array>
 #include <utility>
 #include <vector>
@@ -82,25 +84,7 @@ std::vector<LayerBase> standard_geopotential_layers() {
 }
 
 std::vector<LayerBase> standard_geometric_layers(double pressure_at_90_km_Pa) {
-  constexpr std::array<std::array<double, 2>, 14> rows{{{90, 180.65},
-                                                        {100, 210.65},
-                                                        {110, 260.65},
-                                                        {120, 360.65},
-                                                        {150, 960.65},
-                                                        {160, 1110.65},
-                                                        {170, 1210.65},
-                                                        {190, 1350.65},
-                                                        {230, 1550.65},
-                                                        {300, 1830.65},
-                                                        {400, 2160.65},
-                                                        {500, 2420.65},
-                                                        {600, 2590.65},
-                                                        {700, 2700.65}}};
-  std::vector<LayerBase> bases;
-  for (std::size_t i = 0; i < rows.size(); ++i) {
-    const double lapse = i + 1 < rows.size() ? (rows[i + 1][1] - rows[i][1]) / (rows[i + 1][0] - rows[i][0]) : 0.0;
-    bases.push_back({rows[i][0] * 1000.0, rows[i][1], lapse / 1000.0, 0.0});
-  }
+  std::vector<LayerBase> bases = detail::thermosphere_1962_layers();
   bases.front().pressure_Pa = pressure_at_90_km_Pa;
   return bases;
 }

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <utility>
 
-#include "name_match.hpp"
+#include "openpost/core/text.hpp"
 #include "openpost/planet/messages.hpp"
 
 namespace openpost::planet {
@@ -49,7 +49,7 @@ std::span<const std::string_view> gravity_model_names() { return kModelNames; }
 
 std::optional<GravitySettings> gravity_settings_named(std::string_view name) {
   for (const NamedModel& m : kModels)
-    if (detail::equal_ignoring_ascii_case(m.name, name)) return m.settings;
+    if (equal_ignoring_case(m.name, name)) return m.settings;
   return std::nullopt;
 }
 

@@ -3,7 +3,7 @@
 #include <array>
 #include <cstddef>
 
-#include "name_match.hpp"
+#include "openpost/core/text.hpp"
 
 namespace openpost::planet {
 
@@ -33,7 +33,7 @@ std::span<const std::string_view> planet_preset_names() { return kPresetNames; }
 
 std::optional<PlanetConstants> planet_preset(std::string_view name) {
   for (const Preset& p : kPresets)
-    if (detail::equal_ignoring_ascii_case(p.name, name)) return p.constants;
+    if (equal_ignoring_case(p.name, name)) return p.constants;
   return std::nullopt;
 }
 

@@ -1,0 +1,41 @@
+#pragma once
+// The integrators domain's message catalog (STYLE.md P10). Identifiers are stable: tests and
+// users rely on them. Each format's arguments are listed beside it; `all_messages` is for
+// docs/messages.md. Times and steps are in the caller's units (SI seconds in OpenPOST).
+
+#include <array>
+
+#include "openpost/core/diagnostic.hpp"
+
+namespace openpost::integrators::messages {
+
+// {0} method, {1} stage ("stage 3 of 4" or "the end point"), {2} its time, {3} t, {4} dt
+inline constexpr MessageSpec derivative_recoverable{
+    "INTEGRATION_DERIVATIVE_RECOVERABLE", Severity::error,
+    "the derivative could not be evaluated at {1} (t = {2}) of the {0} step from t = {3} with "
+    "dt = {4}; a shorter step may succeed"};
+
+// {0} method, {1} stage, {2} its time, {3} t, {4} dt
+inline constexpr MessageSpec derivative_fatal{
+    "INTEGRATION_DERIVATIVE_FATAL", Severity::error,
+    "the derivative failed at {1} (t = {2}) of the {0} step from t = {3} with dt = {4}"};
+
+// {0} method, {1} t, {2} dt, {3} component index, {4} its value
+inline constexpr MessageSpec state_not_finite{
+    "INTEGRATION_STATE_NOT_FINITE", Severity::error,
+    "the {0} step from t = {1} with dt = {2} gives a state that is not finite: component [{3}] "
+    "= {4}"};
+
+// {0} step limit, {1} t
+inline constexpr MessageSpec too_many_steps{
+    "INTEGRATION_TOO_MANY_STEPS", Severity::error,
+    "integration stopped at t = {1}: the limit of {0} steps was reached"};
+
+inline constexpr std::array all_messages{
+    derivative_recoverable,
+    derivative_fatal,
+    state_not_finite,
+    too_many_steps,
+};
+
+}  // namespace openpost::integrators::messages
