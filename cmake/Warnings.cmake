@@ -1,6 +1,12 @@
-# Warnings are errors in every build of OpenPOST's own code.
+# Warnings are errors in every build of OpenPOST's own code. (-Wnull-dereference is not used: at
+# -O3 GCC 12 reports it inside libstdc++'s inlined stream buffers, where no null can occur.)
 add_library(openpost_warnings INTERFACE)
 target_compile_options(openpost_warnings INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion -Wold-style-cast
-  -Wnon-virtual-dtor -Woverloaded-virtual -Wnull-dereference -Wdouble-promotion
+  -Wnon-virtual-dtor -Woverloaded-virtual -Wdouble-promotion
   -Wimplicit-fallthrough -Werror)
+# GCC 12 at -O3 reports -Wrestrict on libstdc++'s own std::string assignment of a short literal
+# (a false positive: GCC bug 105651, fixed in GCC 13); only that check is turned off, only there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(openpost_warnings INTERFACE -Wno-restrict)
+endif()
