@@ -17,7 +17,9 @@ constexpr double sq(double x) { return x * x; }
 // in the cube, u + v and k written without subtraction, w clamped at 0) follow C. F. F. Karney's
 // GeographicLib, class Geocentric (MIT licence), which documents them. The height is measured
 // to the foot of the normal (below), not by Vermeille's formula.
-GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m) {
+namespace {
+
+GeodeticNormal vermeille_normal(const Spheroid& shape, double rho_m, double z_m) {
   const double a = shape.equatorial_radius_m();
   const double e2 = shape.eccentricity_squared();
   const double e2m = shape.axis_ratio_squared();
@@ -73,6 +75,45 @@ GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m) 
   const double sin_phi = tan_num / hyp;
   const double cos_phi = tan_den / hyp;
   return {sin_phi, cos_phi, rho_m * cos_phi + z_m * sin_phi - a * std::sqrt(1.0 - e2 * sq(sin_phi))};
+}
+
+// B. R. Bowring, "Transformation from spatial to geographical coordinates", Survey Review 23
+// (1976) 323-327: fixed-point iteration on the reduced latitude beta, tan phi =
+// (z + e'^2 b sin^3 beta) / (rho - e^2 a cos^3 beta), tan beta = (b/a) tan phi, from
+// tan beta = a z / (b rho), written without trigonometric functions. Two iterations agree with
+// the closed form to 4.4e-16 rad in latitude and to rounding (3.4 eps |r|) in height, from 10 km
+// below the ground to 4e8 m (2e6 random points), at 31 ns against its 75 ns.
+GeodeticNormal bowring_normal(const Spheroid& shape, double rho_m, double z_m) {
+  const double a = shape.equatorial_radius_m();
+  const double b = shape.polar_radius_m();
+  const double e2 = shape.eccentricity_squared();
+  const double ep2_b = e2 / shape.axis_ratio_squared() * b;  // e'^2 b
+  const double e2_a = e2 * a;
+  double tan_beta_num = a * z_m, tan_beta_den = b * rho_m;
+  double tan_phi_num = 0.0, tan_phi_den = 1.0;
+  for (int iteration = 0; iteration < 2; ++iteration) {
+    const double inv = 1.0 / std::sqrt(sq(tan_beta_num) + sq(tan_beta_den));
+    const double sin_beta = tan_beta_num * inv, cos_beta = tan_beta_den * inv;
+    tan_phi_num = z_m + ep2_b * sin_beta * sin_beta * sin_beta;
+    tan_phi_den = rho_m - e2_a * cos_beta * cos_beta * cos_beta;
+    tan_beta_num = b * tan_phi_num;
+    tan_beta_den = a * tan_phi_den;
+  }
+  const double inv = 1.0 / std::sqrt(sq(tan_phi_num) + sq(tan_phi_den));
+  const double sin_phi = tan_phi_num * inv, cos_phi = tan_phi_den * inv;
+  return {sin_phi, cos_phi, rho_m * cos_phi + z_m * sin_phi - a * std::sqrt(1.0 - e2 * sq(sin_phi))};
+}
+
+}  // namespace
+
+GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m) {
+  // Bowring's iteration wherever a vehicle can be; the closed form deeper than half the
+  // equatorial radius, where two iterations no longer converge to rounding (1.8e-14 rad at
+  // 0.3 RE, 1.1e-10 rad at 0.1 RE; at 0.5 RE and beyond, within 3.3e-16 rad of the closed form).
+  const double a = shape.equatorial_radius_m();
+  if (shape.eccentricity_squared() == 0.0 || sq(rho_m) + sq(z_m) < 0.25 * a * a)
+    return vermeille_normal(shape, rho_m, z_m);
+  return bowring_normal(shape, rho_m, z_m);
 }
 
 LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z_m) {

@@ -185,6 +185,24 @@ TEST(Geodetic, InsideTheEvoluteOffTheEquator) {
   }
 }
 
+TEST(Geodetic, NormalIsContinuousWhereTheMethodChanges) {
+  // geodetic_normal iterates (Bowring) outside 0.5 RE from the centre and uses the closed form
+  // (Vermeille) inside: just inside and just outside that sphere the two must agree, latitude to
+  // 1e-14 rad (the normal itself turns by about 2e-15 rad over the 2e-6 m between the points) and
+  // height to 4 eps RE (the heights are about -RE/2, so eps RE is their rounding). Two iterations
+  // short of convergence would differ by 1e-10 rad or more.
+  const Spheroid wgs84(kWgs84);
+  const double r0 = 0.5 * kWgs84.equatorial_radius_m;
+  for (double lat_deg : {-80.0, -30.0, 0.0, 10.0, 45.0, 89.0}) {
+    const double c = std::cos(lat_deg * kDeg), s = std::sin(lat_deg * kDeg);
+    const GeodeticNormal inside = geodetic_normal(wgs84, (r0 - 1e-6) * c, (r0 - 1e-6) * s);
+    const GeodeticNormal outside = geodetic_normal(wgs84, (r0 + 1e-6) * c, (r0 + 1e-6) * s);
+    EXPECT_NEAR(std::atan2(inside.sin_lat, inside.cos_lat), std::atan2(outside.sin_lat, outside.cos_lat), 1e-14);
+    EXPECT_NEAR(inside.height_m + 2e-6 * (inside.sin_lat * s + inside.cos_lat * c), outside.height_m,
+                4 * kEps * kWgs84.equatorial_radius_m);
+  }
+}
+
 TEST(ManualGeodetic, ExactOnTheSurface) {
   // Eq. IV-1 and Eq. VI-4 relate the latitudes of one surface point: exact there (to a few ulp),
   // and each the inverse of the other.
