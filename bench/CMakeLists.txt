@@ -19,3 +19,4 @@ openpost_add_bench(math
 openpost_add_bench(planet planet_bench.cpp DEPENDS planet)
 openpost_add_bench(atmosphere atmosphere_bench.cpp DEPENDS atmosphere math)
 openpost_add_bench(environment environment_bench.cpp DEPENDS planet atmosphere math)
+openpost_add_bench(integrators integrators_bench.cpp DEPENDS integrators)

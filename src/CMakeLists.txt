@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(math)
+add_subdirectory(integrators)
 add_subdirectory(planet)
 add_subdirectory(atmosphere)
 add_subdirectory(input)

@@ -8,6 +8,7 @@ endfunction()
 
 add_subdirectory(unit/core)
 add_subdirectory(unit/math)
+add_subdirectory(unit/integrators)
 add_subdirectory(unit/planet)
 add_subdirectory(unit/atmosphere)
 add_subdirectory(unit/input)

@@ -12,7 +12,7 @@ target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_war
 add_executable(openpost_docgen
   docgen.cpp
   reference_docs.cpp)
-target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_input
+target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_integrators openpost_input
                       openpost_warnings fmt::fmt)
 add_custom_target(docs
   COMMAND openpost_docgen ${PROJECT_SOURCE_DIR}/docs

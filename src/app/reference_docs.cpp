@@ -8,6 +8,7 @@
 #include "openpost/atmosphere/messages.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_messages.hpp"
+#include "openpost/integrators/messages.hpp"
 #include "openpost/input/schema.hpp"
 #include "openpost/input/syntax_messages.hpp"
 #include "openpost/math/messages.hpp"
@@ -154,6 +155,7 @@ std::string messages_markdown() {
   section("Tables", math::messages::all_messages);
   section("Planet and gravity", planet::messages::all_messages);
   section("Atmosphere and winds", atmosphere::messages::all_messages);
+  section("Integration", integrators::messages::all_messages);
   return out;
 }
 

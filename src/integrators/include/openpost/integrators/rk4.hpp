@@ -10,6 +10,7 @@
 
 #include "openpost/integrators/butcher_tableau.hpp"
 #include "openpost/integrators/explicit_runge_kutta.hpp"
+#include "openpost/integrators/stepper.hpp"
 
 namespace openpost::integrators {
 
@@ -27,5 +28,6 @@ struct Rk4Method {
 };
 
 using Rk4 = ExplicitRungeKutta<Rk4Method>;
+static_assert(FixedStepper<Rk4>);
 
 }  // namespace openpost::integrators

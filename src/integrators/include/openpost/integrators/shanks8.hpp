@@ -11,6 +11,7 @@
 
 #include "openpost/integrators/butcher_tableau.hpp"
 #include "openpost/integrators/explicit_runge_kutta.hpp"
+#include "openpost/integrators/stepper.hpp"
 
 namespace openpost::integrators {
 
@@ -38,5 +39,6 @@ struct Shanks8Method {
 };
 
 using Shanks8 = ExplicitRungeKutta<Shanks8Method>;
+static_assert(FixedStepper<Shanks8>);
 
 }  // namespace openpost::integrators

@@ -29,10 +29,10 @@ struct StepResult {
   [[nodiscard]] bool ok() const { return status == DerivativeStatus::ok; }
 };
 
-// The diagnostic for a failed step of `method` from t with step dt (INTEGRATION_* in
-// messages.hpp). Precondition: !result.ok().
+// The diagnostic for a failed step of `method` (with `stages` stages) from t with step dt: one of
+// the INTEGRATION_* messages of messages.hpp. Precondition: !result.ok().
 [[nodiscard]] Diagnostic step_failure_diagnostic(const StepResult& result, std::string_view method,
-                                                 double t, double dt);
+                                                 std::size_t stages, double t, double dt);
 
 // The index of the first NaN or infinite element of x, or x.size() if every element is finite.
 [[nodiscard]] std::size_t first_non_finite(std::span<const double> x);
