@@ -14,3 +14,7 @@ openpost_add_unit_tests(integrators
 target_compile_definitions(openpost_integrators_tests PRIVATE
   OPENPOST_REFERENCE_DIR="${OPENPOST_REFERENCE_DIR}"
   OPENPOST_REQUIRE_REFDATA=$<BOOL:${OPENPOST_REQUIRE_REFDATA}>)
+# allocation_test.cpp replaces the global operator new/delete with malloc/free to count
+# allocations; GCC then sees free() on a pointer from operator new and warns
+# (-Wmismatched-new-delete) though the pair is the replacement's own. Only this file opts out.
+set_source_files_properties(allocation_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
