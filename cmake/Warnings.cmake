@@ -6,7 +6,7 @@ target_compile_options(openpost_warnings INTERFACE
   -Wnon-virtual-dtor -Woverloaded-virtual -Wdouble-promotion
   -Wimplicit-fallthrough -Werror)
 # GCC 12 at -O3 reports -Wrestrict on libstdc++'s own std::string assignment of a short literal
-# (a false positive: GCC bug 105651, fixed in GCC 13); only that check is turned off, only there.
+# (a false positive: GCC bug 105329; gone in GCC 13); only that check is turned off, only there.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   target_compile_options(openpost_warnings INTERFACE -Wno-restrict)
 endif()
