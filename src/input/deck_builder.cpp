@@ -46,6 +46,12 @@ void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string ke
   out.add(std::move(d));
 }
 
+std::string expected_event_numbers(const std::vector<Phase>& phases) {
+  std::string numbers;
+  for (const Phase& p : phases) numbers += fmt::format("{}{}", numbers.empty() ? "" : ", ", p.event_number);
+  return fmt::format("one of the event numbers: {}", numbers);
+}
+
 void check_events(const std::vector<const BoundGroup*>& gendat, Diagnostics& out) {
   std::optional<double> previous;
   for (std::size_t k = 0; k < gendat.size(); ++k) {
@@ -127,12 +133,9 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
 
   const BoundGroup& first = *gendat.front();
   if (const std::optional<double> fesn = first.values.real(kFinalEvent)) {
-    if (!deck.find_phase(*fesn)) {
-      std::string events;
-      for (const Phase& p : deck.phases) events += fmt::format("{}{}", events.empty() ? "" : ", ", p.event_number);
+    if (!deck.find_phase(*fesn))
       report(out, make_diagnostic(msg::kFesnNoSuchEvent, *fesn), loc_of(first, kFinalEvent), key_of(first, kFinalEvent),
-             fmt::format("one of the event numbers: {}", events));
-    }
+             expected_event_numbers(deck.phases));
   } else if (!first.was_assigned(kFinalEvent)) {
     report(out, make_diagnostic(msg::kFesnMissing), first.loc, first.label,
            "FESN = <the number of the event that ends the problem> in the first $GENDAT");

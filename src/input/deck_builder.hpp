@@ -23,6 +23,9 @@ std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& tables
 void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out);
 void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out);
 
+// "one of the event numbers: 1, 10, 20.5", the expected text of a reference to an event.
+[[nodiscard]] std::string expected_event_numbers(const std::vector<Phase>& phases);
+
 // Reports `spec` at `loc` with a key path, an expected text and a suggestion.
 void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string key, std::string expected = {},
             std::string suggestion = {});

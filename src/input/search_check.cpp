@@ -24,12 +24,6 @@ const Phase* phase_at(const std::vector<Phase>& phases, double number) {
   return nullptr;
 }
 
-std::string event_list(const std::vector<Phase>& phases) {
-  std::string out;
-  for (const Phase& p : phases) out += fmt::format("{}{}", out.empty() ? "" : ", ", p.event_number);
-  return fmt::format("one of the event numbers: {}", out);
-}
-
 }  // namespace
 
 void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out) {
@@ -47,7 +41,7 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
     const Phase* p = phase_at(phases, *number);
     if (!p)
       report(out, make_diagnostic(msg::kSearchNoSuchEvent, fmt::format("{}({})", input_spec(id).name, i), *number),
-             loc_of(id), key(id, i), event_list(phases));
+             loc_of(id), key(id, i), expected_event_numbers(phases));
     return p;
   };
   // Element i of `partner` must be set wherever element i of `lead` is.
@@ -104,7 +98,7 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
   }
   if (const std::optional<double> number = s.real(kCostEvent); number && !phase_at(phases, *number))
     report(out, make_diagnostic(msg::kSearchNoSuchEvent, "OPTPH", *number), loc_of(kCostEvent), "$SEARCH / OPTPH",
-           event_list(phases));
+           expected_event_numbers(phases));
 }
 
 }  // namespace openpost::input

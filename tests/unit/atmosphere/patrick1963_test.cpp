@@ -19,8 +19,7 @@ namespace openpost::atmosphere {
 namespace {
 
 using test::ReferenceCsv;
-
-double relative(double actual, double expected) { return actual / expected - 1.0; }
+using test::relative;
 
 TEST(Patrick1963, ReproducesEveryTabulatedLevel) {
   // The table is the model's data below 66 km: the CSV's p and rho come back to rounding, and

@@ -11,6 +11,9 @@
 
 namespace openpost::atmosphere::test {
 
+// The relative difference of a computed value from a reference one.
+inline double relative(double actual, double expected) { return actual / expected - 1.0; }
+
 class ReferenceCsv {
  public:
   ReferenceCsv(std::string path, std::vector<std::string> header, std::vector<std::vector<std::string>> rows);

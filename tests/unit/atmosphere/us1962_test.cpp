@@ -18,8 +18,7 @@ namespace openpost::atmosphere {
 namespace {
 
 using test::ReferenceCsv;
-
-double relative(double actual, double expected) { return actual / expected - 1.0; }
+using test::relative;
 
 struct Worst {
   double T = 0.0, p = 0.0, rho = 0.0, a = 0.0;

@@ -20,8 +20,7 @@ namespace openpost::atmosphere {
 namespace {
 
 using test::ReferenceCsv;
-
-double relative(double actual, double expected) { return actual / expected - 1.0; }
+using test::relative;
 
 TEST(Us1976, MatchesTheDefiningEquationsAndPublishedValuesBelow86Km) {
   std::optional<ReferenceCsv> csv;
