@@ -11,13 +11,14 @@ set(OPENPOST_DOMAIN_GRAPH
   "vehicle: core math"
   "guidance: core math"
   "events: core math"
-  "dynamics: core math planet atmosphere vehicle guidance"
-  "sim: core math integrators planet atmosphere vehicle guidance events dynamics"
+  "orbit: core math"
+  "dynamics: core math planet atmosphere vehicle guidance orbit"
+  "sim: core math integrators planet atmosphere vehicle guidance events orbit dynamics input"
   "optimize: core math sim"
   "montecarlo: core math sim"
-  "input: core math planet atmosphere vehicle guidance integrators"
+  "input: core math integrators planet atmosphere vehicle guidance"
   "output: core math"
-  "app: core math integrators planet atmosphere vehicle guidance events dynamics sim optimize montecarlo input output"
+  "app: core math integrators planet atmosphere vehicle guidance events orbit dynamics sim optimize montecarlo input output"
 )
 
 # Allowed direct dependencies of DOMAIN, into OUT_VAR.

@@ -3,16 +3,19 @@ configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/openpost/app
 add_executable(openpost
   main.cpp
   commands.cpp
-  deck_summary.cpp)
+  deck_summary.cpp
+  run_trajectory.cpp)
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_warnings CLI11::CLI11 fmt::fmt)
+target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_output openpost_warnings
+                      CLI11::CLI11 fmt::fmt)
 
 # The reference pages of docs/ come from the program's own tables. `cmake --build <dir> --target docs`
 # rewrites them in the source tree; the test docs.up_to_date fails when they are stale.
 add_executable(openpost_docgen
   docgen.cpp
   reference_docs.cpp)
-target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_integrators openpost_input
+target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_integrators
+                      openpost_vehicle openpost_orbit openpost_dynamics openpost_events openpost_sim openpost_input
                       openpost_warnings fmt::fmt)
 add_custom_target(docs
   COMMAND openpost_docgen ${PROJECT_SOURCE_DIR}/docs

@@ -11,6 +11,7 @@
 #include "openpost/core/text.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_reader.hpp"
+#include "run_trajectory.hpp"
 
 namespace openpost::app {
 
@@ -33,12 +34,23 @@ std::optional<input::Deck> read_and_report(const std::string& deck_path) {
 
 }  // namespace
 
-int run_command(const std::string& deck_path, const std::optional<std::string>& /*out_dir*/) {
-  if (!read_and_report(deck_path)) return kExitDeckError;
-  fmt::print(stderr,
-             "openpost run: the deck is valid, but the trajectory simulator is not yet available in this version.\n"
-             "Nothing was run or written.\n");
-  return kExitDeckError;
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir) {
+  const std::optional<input::Deck> deck = read_and_report(deck_path);
+  if (!deck) return kExitDeckError;
+  try {
+    const int status = run_trajectory(*deck, out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path));
+    if (status != 0) return kExitAborted;
+    if (deck->search) {  // the optimizer is issue 7
+      fmt::print(stderr,
+                 "openpost run: the deck's $SEARCH is not yet available in this version: only the nominal "
+                 "trajectory was flown, nothing was targeted or optimized.\n");
+      return kExitNotConverged;
+    }
+    return kExitDone;
+  } catch (const std::exception& e) {  // an output that cannot be written
+    fmt::print(stderr, "openpost run: {}\n", e.what());
+    return kExitAborted;
+  }
 }
 
 int check_command(const std::string& deck_path) {

@@ -6,13 +6,18 @@
 #include <string_view>
 
 #include "openpost/atmosphere/messages.hpp"
+#include "openpost/dynamics/initial_state_messages.hpp"
+#include "openpost/events/messages.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/integrators/messages.hpp"
 #include "openpost/input/schema.hpp"
 #include "openpost/input/syntax_messages.hpp"
 #include "openpost/math/messages.hpp"
+#include "openpost/orbit/messages.hpp"
 #include "openpost/planet/messages.hpp"
+#include "openpost/sim/messages.hpp"
+#include "openpost/vehicle/messages.hpp"
 
 namespace openpost::app {
 
@@ -156,6 +161,11 @@ std::string messages_markdown() {
   section("Planet and gravity", planet::messages::all_messages);
   section("Atmosphere and winds", atmosphere::messages::all_messages);
   section("Integration", integrators::messages::all_messages);
+  section("Aerodynamics", vehicle::messages::all_messages);
+  section("Conic elements and orbital initial conditions", orbit::messages::all_messages);
+  section("Initial state", dynamics::messages::initial_state_messages);
+  section("Events", events::messages::all_messages);
+  section("Simulation", sim::messages::all_messages);
   return out;
 }
 

@@ -10,11 +10,11 @@ namespace openpost::atmosphere {
 
 namespace {
 
-// Eq. IV-8 within one geopotential layer, dH above its base.
-double geopotential_pressure(const LayerBase& b, double dH) {
-  if (b.lapse_K_m == 0.0) return b.pressure_Pa * std::exp(-kHydrostaticConstant_K_m * dH / b.temperature_K);
+// Eq. IV-8 within one geopotential layer, dH above its base; `constant` is g0/R (K/m).
+double geopotential_pressure(const LayerBase& b, double dH, double constant) {
+  if (b.lapse_K_m == 0.0) return b.pressure_Pa * std::exp(-constant * dH / b.temperature_K);
   const double temperature = b.temperature_K + b.lapse_K_m * dH;
-  return b.pressure_Pa * std::pow(b.temperature_K / temperature, kHydrostaticConstant_K_m / b.lapse_K_m);
+  return b.pressure_Pa * std::pow(b.temperature_K / temperature, constant / b.lapse_K_m);
 }
 
 }  // namespace
@@ -25,19 +25,21 @@ std::size_t layer_index(std::span<const LayerBase> bases, double altitude) {
   return static_cast<std::size_t>(above - bases.begin()) - 1;
 }
 
-GeopotentialLayers::GeopotentialLayers(std::vector<LayerBase> bases) : bases_(std::move(bases)) {}
+GeopotentialLayers::GeopotentialLayers(std::vector<LayerBase> bases, double constant_K_m)
+    : bases_(std::move(bases)), constant_K_m_(constant_K_m) {}
 
-GeopotentialLayers GeopotentialLayers::chained(std::vector<LayerBase> bases) {
+GeopotentialLayers GeopotentialLayers::chained(std::vector<LayerBase> bases, double constant_K_m) {
   for (std::size_t i = 1; i < bases.size(); ++i) {
-    bases[i].pressure_Pa = geopotential_pressure(bases[i - 1], bases[i].altitude_m - bases[i - 1].altitude_m);
+    bases[i].pressure_Pa =
+        geopotential_pressure(bases[i - 1], bases[i].altitude_m - bases[i - 1].altitude_m, constant_K_m);
   }
-  return GeopotentialLayers(std::move(bases));
+  return GeopotentialLayers(std::move(bases), constant_K_m);
 }
 
 TemperaturePressure GeopotentialLayers::at(double geopotential_altitude_m) const {
   const LayerBase& b = bases_[layer_index(bases_, geopotential_altitude_m)];
   const double dH = geopotential_altitude_m - b.altitude_m;
-  return {b.temperature_K + b.lapse_K_m * dH, geopotential_pressure(b, dH)};  // Eq. IV-7, IV-8
+  return {b.temperature_K + b.lapse_K_m * dH, geopotential_pressure(b, dH, constant_K_m_)};  // Eq. IV-7, IV-8
 }
 
 GeometricLayers::GeometricLayers(std::vector<LayerBase> bases, double radius_m, double constant_K_m)

@@ -126,6 +126,7 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
     phase.event_number = gendat[k]->values.real(kEvent).value_or(k == 0 ? 1.0 : 0.0);
     phase.event_type = event_type_of(gendat[k]->values);
     phase.inputs = gendat[k]->values;
+    phase.own_inputs = gendat[k]->values;
     if (k > 0) phase.inputs.carry(deck.phases.back().inputs);
     phase.loc = gendat[k]->loc;
     deck.phases.push_back(std::move(phase));

@@ -62,6 +62,8 @@ class Builder {
     if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s))
       if (phase_.inputs.text(input_id("ATM62")) == "STANDARD")
         us62->thermosphere = atmosphere::Us1962Thermosphere::standard_geometric;
+    if (auto* us76 = std::get_if<atmosphere::Us1976Settings>(&s))
+      if (phase_.inputs.text(input_id("ATM76")) == "ENGLISH") us76->constants = atmosphere::Us1976Constants::english_tables;
     if (auto* e = std::get_if<atmosphere::ExponentialSettings>(&s)) {
       e->reference_density_kg_m3 = *phase_.inputs.real(input_id("RHO0"));
       e->scale_height_m = *phase_.inputs.real(input_id("HSCALE"));

@@ -6,10 +6,13 @@
 
 namespace openpost::output {
 
-std::string column_name(VariableId variable, UnitSystem units) {
-  const VariableInfo& v = variable_info(variable);
-  const std::string_view unit = deck_unit(v.dimension, units).symbol;
-  return unit.empty() ? std::string(v.name) : fmt::format("{}[{}]", v.name, unit);
+Column dictionary_column(VariableId variable) { return Column{variable, variable_info(variable).dimension, false}; }
+
+std::string column_name(const Column& column, UnitSystem units) {
+  const std::string_view name = variable_info(column.variable).name;
+  const std::string_view unit = deck_unit(column.dimension, units).symbol;
+  if (column.time_integral) return unit.empty() ? fmt::format("{}[s]", name) : fmt::format("{}[{}*s]", name, unit);
+  return unit.empty() ? std::string(name) : fmt::format("{}[{}]", name, unit);
 }
 
 std::string format_value(double value_si, Dimension dimension, UnitSystem units) {

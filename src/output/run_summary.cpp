@@ -21,9 +21,9 @@ std::string_view status_word(RunStatus s) {
 
 double in_units(double si, Dimension d, UnitSystem units) { return from_si(si, d, units); }
 
-ordered_json variable_values(const std::vector<std::pair<VariableId, double>>& values, UnitSystem units) {
+ordered_json variable_values(const std::vector<std::pair<Column, double>>& values, UnitSystem units) {
   ordered_json out = ordered_json::object();
-  for (const auto& [id, si] : values) out[column_name(id, units)] = in_units(si, variable_info(id).dimension, units);
+  for (const auto& [column, si] : values) out[column_name(column, units)] = in_units(si, column.dimension, units);
   return out;
 }
 

@@ -11,8 +11,8 @@ set_tests_properties(tools.include_graph_rejects_forbidden_edge PROPERTIES
   PASS_REGULAR_EXPRESSION "src/math/uses_sim.cpp:3: forbidden include: math -> sim")
 
 # The command line (DECK.md section 5): --version and --help answer; check validates and
-# summarises; vars prints the dictionary; run validates, then says the simulator is not yet
-# available (status 2, nothing written); a bad command line exits 1.
+# summarises; vars prints the dictionary; run flies the deck (0), refuses a bad deck (2), reports
+# an aborted or failed trajectory with its reason (4); a bad command line exits 1.
 function(openpost_cli_test name status regex)
   add_test(NAME app.${name}
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:openpost>;${ARGN}" -DEXPECT_STATUS=${status}
@@ -28,7 +28,25 @@ openpost_cli_test(check_bad_deck 2
   "unknown_input.deck:7:3: error: .*unknown input ALTIT.*did you mean 'ALTITO'.*1 error\\(s\\), 0 warning\\(s\\): nothing was run"
   check ${bad_decks}/unknown_input.deck)
 openpost_cli_test(run_bad_deck 2 "UNKNOWN_CHOICE" run ${bad_decks}/unknown_choice.deck)
-openpost_cli_test(run_not_yet_available 2 "the deck is valid, but the trajectory simulator is not yet available" run ${example})
+set(run_dir ${CMAKE_CURRENT_BINARY_DIR}/run)
+openpost_cli_test(run_example 0 "final event 100 at t = 30 s" run ${example} -o ${run_dir}/example)
+# A file written by a command-line test must match `regex` (the whole text).
+function(openpost_output_file_test name file regex)
+  add_test(NAME app.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND};-E;cat;${file}" -DEXPECT_STATUS=0
+            "-DEXPECT_OUTPUT=${regex}" -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+endfunction()
+openpost_output_file_test(run_example_trajectory ${run_dir}/example/trajectory.csv
+  "^TIME\\[s\\],ALTITO\\[ft\\],GDLAT\\[deg\\],LONG\\[deg\\],VELR\\[ft/s\\],DYNP\\[lbf/ft\\^2\\],MACH,EVENT\n0,.*,1\n0.1,.*\n30,16284.44[0-9]*,.*,100\n$")
+openpost_output_file_test(run_example_summary ${run_dir}/example/summary.json
+  "\"status\": \"done\",\n  \"reason\": \"final event 100 at t = 30 s\"")
+set_tests_properties(app.run_example PROPERTIES FIXTURES_SETUP run_example)
+set_tests_properties(app.run_example_trajectory app.run_example_summary PROPERTIES FIXTURES_REQUIRED run_example)
+set(run_decks ${PROJECT_SOURCE_DIR}/tests/decks/run)
+openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
+  run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
+openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 1.5 s: table 'CD': argument MACH"
+  run ${run_decks}/failure_table_range.deck -o ${run_dir}/failure)
 openpost_cli_test(vars_all 0 "ALTITO +m \\| ft +position +altitude above the oblate surface" vars)
 openpost_cli_test(vars_word 0 "^NAME[^\n]*\nDYNP [^\n]*dynamic pressure[^\n]*\n$" vars DYNP)
 openpost_cli_test(vars_no_match 1 "no variable matches 'ALTTIO'; did you mean 'ALTITO'" vars ALTTIO)

@@ -122,6 +122,36 @@ TEST(Us1976, NescCheckCaseAirDataAt30000Ft) {
   EXPECT_NEAR(air.pressure_Pa * kFoot_m * kFoot_m / kPoundForce_N, 629.668, 0.6e-3);
 }
 
+TEST(Us1976, EnglishTablesConstantsReproduceNescSim05AirData) {
+  // NESC check case 9, SIM 05 (../shared/refdata/nesc/Atmos_09_EastwardCannonball/
+  // Atmos_09_sim_05.csv, rows t = 0, 10, 20 s): altitudeMsl_ft, then the recorded temperature
+  // (degR), pressure (lbf/ft^2), density (slug/ft^3) and speed of sound (ft/s). SIM 05 evaluates
+  // the 1976 standard with the English tables' P0 = 2116.22, rho0 = 0.0023769, g0 = 32.17405
+  // (README 1.4); with those constants the model gives its values to rounding (1e-13 relative:
+  // the pressure's power law amplifies the constants' last bits a little).
+  struct Row {
+    double altitude_ft, temperature_R, pressure_psf, density_slug_ft3, speed_of_sound_ft_s;
+  };
+  const Row rows[] = {
+      {0.0, 518.67, 2116.22, 0.002376899999999995, 1116.4492075028113},
+      {7306.603367831558, 492.62260887227836, 1614.176084357124, 0.0019088763346151525, 1088.0543139409683},
+      {10423.947573367506, 481.51510576665464, 1431.8395774898756, 0.0017323102363797525, 1075.7178205532255},
+  };
+  const Us1976Atmosphere english(Us1976Constants::english_tables);
+  const Us1976Atmosphere si;
+  for (const Row& row : rows) {
+    const AtmosphereState air = english.evaluate(row.altitude_ft * kFoot_m);
+    EXPECT_NEAR(relative(air.temperature_K / kRankine_K, row.temperature_R), 0.0, 1e-13) << row.altitude_ft;
+    EXPECT_NEAR(relative(air.pressure_Pa * kFoot_m * kFoot_m / kPoundForce_N, row.pressure_psf), 0.0, 1e-13);
+    EXPECT_NEAR(relative(air.density_kg_m3 * kFoot_m * kFoot_m * kFoot_m / kSlug_kg, row.density_slug_ft3), 0.0, 1e-13);
+    EXPECT_NEAR(relative(air.speed_of_sound_m_s / kFoot_m, row.speed_of_sound_ft_s), 0.0, 1e-13);
+    // The SI definition is 1.1 to 4.2 ppm less dense here (README 1.4).
+    const double ppm = 1e6 * relative(air.density_kg_m3, si.evaluate(row.altitude_ft * kFoot_m).density_kg_m3);
+    EXPECT_GT(ppm, 1.0);
+    EXPECT_LT(ppm, 4.3);
+  }
+}
+
 TEST(Us1976, SeaLevelViscosityIsTheStandardsMu0) {
   // 1976 standard mu0 = 1.7894e-5 kg/(m s) (numerical_data.md 3.1), 5 figures.
   EXPECT_NEAR(Us1976Atmosphere().evaluate(0.0).dynamic_viscosity_Pa_s, 1.7894e-5, 0.6e-9);

@@ -13,8 +13,10 @@ TEST(RunSummary, EventsAndSearchInTheDeckUnits) {
   s.reason = "search: 30 iterations without converging";
   s.deck = "ascent.deck";
   s.units = UnitSystem::english;
-  s.events.push_back({1.0, 0.0, {{variable_id("ALTITO"), 9144.0}, {variable_id("MACH"), 0.0}}});
-  s.events.push_back({100.0, 30.0, {{variable_id("ALTITO"), 3048.0}, {variable_id("MACH"), 0.5}}});
+  const Column altitude = dictionary_column(variable_id("ALTITO"));
+  const Column mach = dictionary_column(variable_id("MACH"));
+  s.events.push_back({1.0, 0.0, {{altitude, 9144.0}, {mach, 0.0}}});
+  s.events.push_back({100.0, 30.0, {{altitude, 3048.0}, {mach, 0.5}}});
   SearchRecord search;
   search.method = "PGA";
   search.iterations = 30;

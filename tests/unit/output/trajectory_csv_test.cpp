@@ -16,8 +16,8 @@ using test::ScratchDir;
 TEST(TrajectoryCsv, HeadersCarryTheDeckUnitsAndRowsAreInThem) {
   ScratchDir dir;
   const auto path = dir.path() / "trajectory.csv";
-  const std::vector<VariableId> columns = {variable_id("TIME"), variable_id("ALTITO"), variable_id("GDLAT"),
-                                           variable_id("MACH"), variable_id("DYNP")};
+  std::vector<Column> columns;
+  for (const char* name : {"TIME", "ALTITO", "GDLAT", "MACH", "DYNP"}) columns.push_back(dictionary_column(*find_variable(name)));
   TrajectoryCsv csv(path, columns, UnitSystem::english);
   // 9144 m = 30000 ft exactly; 0.5 rad = 28.64788975654116 deg; 47.880258980335836 Pa = 1 lbf/ft^2.
   const double event_row[] = {0.0, 9144.0, 0.0, 0.0, 0.0};
@@ -37,15 +37,30 @@ TEST(TrajectoryCsv, HeadersCarryTheDeckUnitsAndRowsAreInThem) {
 
 TEST(TrajectoryCsv, MetricHeaders) {
   ScratchDir dir;
-  TrajectoryCsv csv(dir.path() / "t.csv", {variable_id("VELR"), variable_id("DENS"), variable_id("HEATRT")},
+  TrajectoryCsv csv(dir.path() / "t.csv",
+                    {dictionary_column(variable_id("VELR")), dictionary_column(variable_id("DENS")),
+                     dictionary_column(variable_id("HEATRT"))},
                     UnitSystem::metric);
   csv.commit();
   EXPECT_EQ(read_text(dir.path() / "t.csv"), "VELR[m/s],DENS[kg/m^3],HEATRT[W/m^2],EVENT\n");
 }
 
+TEST(TrajectoryCsv, UserIntegralsCarryTheIntegrandsUnitTimesSeconds) {
+  ScratchDir dir;
+  // INTG1 integrates DYNP (pressure), INTG2 integrates MACH (dimensionless).
+  TrajectoryCsv csv(dir.path() / "t.csv",
+                    {Column{variable_id("INTG1"), Dimension::pressure, true},
+                     Column{variable_id("INTG2"), Dimension::dimensionless, true}},
+                    UnitSystem::english);
+  const double row[] = {47.880258980335836 * 2.0, 3.0};  // 2 lbf/ft^2 s, 3 s
+  csv.add_row(row, std::nullopt);
+  csv.commit();
+  EXPECT_EQ(read_text(dir.path() / "t.csv"), "INTG1[lbf/ft^2*s],INTG2[s],EVENT\n2,3,\n");
+}
+
 TEST(TrajectoryCsv, RowOfTheWrongWidthIsAProgrammingError) {
   ScratchDir dir;
-  TrajectoryCsv csv(dir.path() / "t.csv", {variable_id("TIME")}, UnitSystem::metric);
+  TrajectoryCsv csv(dir.path() / "t.csv", {dictionary_column(variable_id("TIME"))}, UnitSystem::metric);
   const double two[] = {1.0, 2.0};
   EXPECT_THROW(csv.add_row(two, std::nullopt), std::logic_error);
 }

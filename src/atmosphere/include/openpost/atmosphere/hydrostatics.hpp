@@ -12,6 +12,8 @@
 #include <span>
 #include <vector>
 
+#include "openpost/atmosphere/gas.hpp"
+
 namespace openpost::atmosphere {
 
 struct LayerBase {
@@ -31,17 +33,20 @@ struct TemperaturePressure {
 
 class GeopotentialLayers {
  public:
-  // Bases as given, base pressures included (POST's Table IV-1).
-  explicit GeopotentialLayers(std::vector<LayerBase> bases);
+  // Bases as given, base pressures included (POST's Table IV-1). `constant_K_m` is g0/R, the
+  // hydrostatic constant of Eq. IV-8 (g0 M0 / R* for the standards' SI constants).
+  explicit GeopotentialLayers(std::vector<LayerBase> bases, double constant_K_m = kHydrostaticConstant_K_m);
   // Bases with the pressure of the first given; the others follow by Eq. IV-8, so that the
   // profile is continuous (the standards define their base pressures this way).
-  [[nodiscard]] static GeopotentialLayers chained(std::vector<LayerBase> bases);
+  [[nodiscard]] static GeopotentialLayers chained(std::vector<LayerBase> bases,
+                                                  double constant_K_m = kHydrostaticConstant_K_m);
 
   [[nodiscard]] TemperaturePressure at(double geopotential_altitude_m) const;
   [[nodiscard]] std::span<const LayerBase> bases() const { return bases_; }
 
  private:
   std::vector<LayerBase> bases_;
+  double constant_K_m_;
 };
 
 class GeometricLayers {

@@ -32,8 +32,20 @@ struct Us1962Settings {
   double geopotential_radius_m = kStandardEarthRadius_m;
 };
 
+// The sea-level constants the 1976 standard's 0-86 km layers are evaluated with (ATM76).
+enum class Us1976Constants {
+  // The standard's SI definition: P0 = 101325 Pa, R = R*/M0, g0 = 9.80665 m/s^2.
+  si,
+  // Its English-unit tables' rounded values: P0 = 2116.22 lbf/ft^2, rho0 = 0.0023769 slug/ft^3
+  // (so R = P0 / (rho0 T0)), g0 = 32.17405 ft/s^2: how many US simulations evaluate it, NESC's
+  // check-case SIM 05 among them (1.1 to 4.2 ppm denser than the SI definition below 30 000 ft).
+  english_tables,
+};
+
 // ATMOS = 'US1976': the 1976 standard, 0-86 km layers and the 86-1000 km thermosphere.
-struct Us1976Settings {};
+struct Us1976Settings {
+  Us1976Constants constants = Us1976Constants::si;
+};
 
 // ATMOS = 'PATRICK1963': the 1963 Patrick AFB reference atmosphere (Eq. IV-11 to IV-15),
 // reconstructed as docs/atmosphere.md describes.

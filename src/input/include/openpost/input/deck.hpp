@@ -72,6 +72,9 @@ struct Phase {
   double event_number = 1.0;  // the event that starts this phase
   EventType event_type = EventType::primary;
   InputSet inputs;            // event inputs of that event, and every carried input in force
+                              //   when the phases follow one another in deck order
+  InputSet own_inputs;        // what the group itself set: applied over whatever phase is in force
+                              //   when the event occurs (secondary and roving events)
   SourceLoc loc;              // the $GENDAT group
 };
 

@@ -23,8 +23,12 @@ inline constexpr std::array<std::string_view, 3> kGravityModels = {"POINT", "J2"
 inline constexpr std::array<std::string_view, 6> kAtmospheres = {"NONE", "US1962", "US1976", "PATRICK1963",
                                                                  "EXPONENTIAL", "TABLE"};
 inline constexpr std::array<std::string_view, 2> kUs1962Forms = {"POST", "STANDARD"};
+inline constexpr std::array<std::string_view, 2> kUs1976Constants = {"SI", "ENGLISH"};
 inline constexpr std::array<std::string_view, 3> kAeroForms = {"NONE", "LIFTDRAG", "AXIALNORMAL"};
 inline constexpr std::array<std::string_view, 2> kIntegrators = {"RK4", "RK8"};
+inline constexpr std::array<std::string_view, 3> kCrossingDirections = {"EITHER", "INCREASING", "DECREASING"};
+inline constexpr std::array<std::string_view, 3> kHoldDownOptions = {"NONE", "VERTICAL", "HORIZONTAL"};
+inline constexpr std::array<std::string_view, 2> kIntegralSpans = {"FLIGHT", "PHASE"};
 inline constexpr std::array<std::string_view, 6> kSearchMethods = {"PGA", "TARGET", "STEEPEST", "CONJGRAD",
                                                                    "DAVIDON", "SLSQP"};
 inline constexpr std::array<std::string_view, 2> kOptimizationSenses = {"MAX", "MIN"};
@@ -34,6 +38,7 @@ inline constexpr std::array<std::string_view, 3> kOutsidePolicies = {"ERROR", "C
 inline constexpr std::size_t kMaxAeroTables = 8;       // POST: each coefficient sums up to 8 tables (V-15)
 inline constexpr std::size_t kMaxPrintVariables = 200;
 inline constexpr std::size_t kMaxRepeatValues = 100;
+inline constexpr std::size_t kMaxUserIntegrals = 10;  // the INTG1 .. INTG10 output variables
 inline constexpr std::size_t kMaxSearchVariables = 100;
 inline constexpr std::size_t kMaxBreakpoints = 100000;
 inline constexpr std::size_t kMaxTableValues = 10000000;
@@ -47,6 +52,8 @@ inline constexpr auto kInputs = std::to_array<InputSpec>({
     real_input("VALUE").dimension_of("CRITR").at(S::event).about("event", "the value of CRITR at which the event occurs"),
     real_input("CRTOL").dimension_of("CRITR").above(0.0).at(S::event)
         .about("event", "tolerance on the criterion (default chosen per variable)"),
+    typed_input("CRDIR", V::choice).one_of(kCrossingDirections).at(S::event).defaults("'EITHER'")
+        .about("event", "direction in which CRITR must pass VALUE: either, increasing or decreasing (OpenPOST input)"),
     real_input("REPINC").dimension_of("CRITR").at(S::event)
         .about("event", "repeating event: increment of VALUE between occurrences"),
     typed_input("REPNUM", V::integer).at_least(1.0).at(S::event)
@@ -60,6 +67,12 @@ inline constexpr auto kInputs = std::to_array<InputSpec>({
     real_input("MAXTIM", D::time).above(0.0).about("problem", "abort when TIME exceeds this"),
     real_input("ALTMAX", D::length).about("problem", "abort when ALTITO exceeds this"),
     real_input("ALTMIN", D::length).about("problem", "abort when ALTITO falls below this"),
+    typed_input("HOLDDN", V::choice).one_of(kHoldDownOptions).defaults("'NONE'")
+        .about("problem", "launch hold-down: none, vertical take-off (Eq. VI-36) or horizontal take-off (Eqs. VI-37, VI-38)"),
+    typed_input("INTGV", V::variable).array(kMaxUserIntegrals).at(S::first_event)
+        .about("problem", "user integrals: INTG<i> is the time integral of variable INTGV(i) (POST's additional integrals)"),
+    typed_input("INTGSP", V::choice).one_of(kIntegralSpans).array(kMaxUserIntegrals).at(S::first_event).defaults("'FLIGHT'")
+        .about("problem", "span of user integral i: over the whole FLIGHT, or reset to 0 at every event (PHASE)"),
     // ---- $GENDAT: initial position (one option) -----------------------------------------------
     real_input("XI", D::length).at(S::first_event).about("initial position", "inertial position, X component"),
     real_input("YI", D::length).at(S::first_event).about("initial position", "inertial position, Y component"),
@@ -91,8 +104,8 @@ inline constexpr auto kInputs = std::to_array<InputSpec>({
         .about("initial velocity", "atmosphere-relative flight-path angle"),
     real_input("AZVELA", D::angle).at(S::first_event).defaults("0.0")
         .about("initial velocity", "atmosphere-relative velocity azimuth, clockwise from North"),
-    real_input("ALTP", D::length).at(S::first_event).about("initial velocity", "orbit: perigee altitude"),
-    real_input("ALTA", D::length).at(S::first_event).about("initial velocity", "orbit: apogee altitude"),
+    real_input("ALTP", D::length).at(S::first_event).about("initial velocity", "orbit: perigee altitude above the surface radius below the perigee (Eq. VI-12)"),
+    real_input("ALTA", D::length).at(S::first_event).about("initial velocity", "orbit: apogee altitude above the surface radius below the perigee (Eq. VI-12)"),
     real_input("INC", D::angle).within(0.0, 180.0 * kDeg).at(S::first_event).about("initial velocity", "orbit: inclination"),
     real_input("LAN", D::angle).at(S::first_event).defaults("0.0").about("initial velocity", "orbit: longitude of the ascending node"),
     real_input("ARGP", D::angle).at(S::first_event).defaults("0.0").about("initial velocity", "orbit: argument of perigee"),
@@ -114,6 +127,8 @@ inline constexpr auto kInputs = std::to_array<InputSpec>({
         .about("atmosphere", "atmosphere model"),
     typed_input("ATM62", V::choice).one_of(kUs1962Forms).defaults("'POST'")
         .about("atmosphere", "US1962 above 90 km: POST's Table IV-1 form, or the 1962 standard's own"),
+    typed_input("ATM76", V::choice).one_of(kUs1976Constants).defaults("'SI'")
+        .about("atmosphere", "US1976 sea-level constants: the SI definition, or the English tables' rounded P0, rho0, g0"),
     real_input("RHO0", D::density).above(0.0).defaults("1.225")
         .about("atmosphere", "EXPONENTIAL: density at HREF"),
     real_input("HSCALE", D::length).above(0.0).defaults("7200.0").about("atmosphere", "EXPONENTIAL: scale height"),

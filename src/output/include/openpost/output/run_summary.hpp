@@ -10,6 +10,7 @@
 
 #include "openpost/core/units.hpp"
 #include "openpost/core/variables.hpp"
+#include "openpost/output/columns.hpp"
 
 namespace openpost::output {
 
@@ -22,7 +23,7 @@ enum class RunStatus {
 struct EventRecord {
   double number = 0.0;
   double time_s = 0.0;
-  std::vector<std::pair<VariableId, double>> values_si;  // the print variables at the event
+  std::vector<std::pair<Column, double>> values_si;  // the print variables at the event
 };
 
 struct ConstraintRecord {

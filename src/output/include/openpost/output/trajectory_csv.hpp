@@ -12,12 +12,13 @@
 #include "openpost/core/units.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/output/atomic_file.hpp"
+#include "openpost/output/columns.hpp"
 
 namespace openpost::output {
 
 class TrajectoryCsv {
  public:
-  TrajectoryCsv(const std::filesystem::path& path, std::vector<VariableId> columns, UnitSystem units);
+  TrajectoryCsv(const std::filesystem::path& path, std::vector<Column> columns, UnitSystem units);
 
   // One row: `values_si[i]` is the value of column i in SI; `event` is set on event rows.
   void add_row(std::span<const double> values_si, std::optional<double> event);
@@ -27,7 +28,7 @@ class TrajectoryCsv {
 
  private:
   AtomicFile file_;
-  std::vector<VariableId> columns_;
+  std::vector<Column> columns_;
   UnitSystem units_;
   std::size_t rows_ = 0;
   std::string line_;  // reused for each row

@@ -1,0 +1,108 @@
+#include "run_trajectory.hpp"
+
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <optional>
+#include <vector>
+
+#include "openpost/core/units.hpp"
+#include "openpost/input/schema.hpp"
+#include "openpost/output/atomic_file.hpp"
+#include "openpost/output/columns.hpp"
+#include "openpost/output/run_summary.hpp"
+#include "openpost/output/trajectory_csv.hpp"
+#include "openpost/sim/flight.hpp"
+
+namespace openpost::app {
+namespace {
+
+// The print list, or, when no phase gives one, the state an analyst looks at first.
+std::vector<VariableId> printed_variables(const input::Deck& deck) {
+  std::vector<VariableId> variables = sim::print_columns(deck);
+  if (variables.empty())
+    for (const char* name : {"TIME", "ALTITO", "GDLAT", "LONG", "VELI", "VELR", "GAMMAR", "AZVELR"})
+      variables.push_back(*find_variable(name));
+  return variables;
+}
+
+// INTG<i> carries the dimension of its integrand INTGV(i) (set in event 1), times seconds.
+output::Column column_of(const input::Deck& deck, VariableId variable) {
+  const auto first = static_cast<std::size_t>(variable_id("INTG1"));
+  const auto index = static_cast<std::size_t>(variable);
+  if (index < first || index >= first + input::catalog::kMaxUserIntegrals) return output::dictionary_column(variable);
+  const std::optional<VariableId> integrand =
+      deck.phases.front().inputs.variable(input::input_id("INTGV"), index - first + 1);
+  return output::Column{variable, integrand ? variable_info(*integrand).dimension : Dimension::dimensionless, true};
+}
+
+class CsvRows final : public sim::TrajectoryObserver {
+ public:
+  CsvRows(const std::filesystem::path& path, std::vector<output::Column> columns, UnitSystem units)
+      : csv_(path, columns, units), columns_(std::move(columns)), row_(columns_.size()) {}
+
+  void row(const VariableValues& values, std::optional<double> event) override {
+    for (std::size_t i = 0; i < columns_.size(); ++i) row_[i] = values[columns_[i].variable];
+    csv_.add_row(row_, event);
+  }
+  void commit() { csv_.commit(); }
+
+ private:
+  output::TrajectoryCsv csv_;
+  std::vector<output::Column> columns_;
+  std::vector<double> row_;
+};
+
+// The readable event table of standard output: event, time, and the print variables.
+void print_event_table(const sim::FlightResult& result, const std::vector<output::Column>& columns, UnitSystem units) {
+  std::string header = fmt::format("{:>10} {:>16}", "event", "time[s]");
+  for (const output::Column& c : columns) header += fmt::format(" {:>18}", output::column_name(c, units));
+  fmt::print("{}\n", header);
+  for (const sim::EventOccurrence& e : result.events) {
+    std::string line = fmt::format("{:>10} {:>16.6f}", e.number, e.time_s);
+    for (const output::Column& c : columns)
+      line += fmt::format(" {:>18.10g}", from_si(e.values[c.variable], c.dimension, units));
+    fmt::print("{}\n", line);
+  }
+}
+
+output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& result,
+                              const std::vector<output::Column>& columns) {
+  output::RunSummary summary;
+  summary.status = result.end == sim::FlightEnd::final_event ? output::RunStatus::done : output::RunStatus::aborted;
+  summary.reason = result.failure ? fmt::format("{}: {}", result.failure->id, result.reason) : result.reason;
+  summary.deck = deck.path;
+  summary.units = deck.units;
+  for (const sim::EventOccurrence& e : result.events) {
+    output::EventRecord record{e.number, e.time_s, {}};
+    for (const output::Column& c : columns) record.values_si.emplace_back(c, e.values[c.variable]);
+    summary.events.push_back(std::move(record));
+  }
+  return summary;
+}
+
+}  // namespace
+
+std::filesystem::path default_output_dir(const std::filesystem::path& deck_path) {
+  std::filesystem::path dir = deck_path;
+  return dir.replace_extension();
+}
+
+int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir) {
+  std::vector<output::Column> columns;
+  for (VariableId v : printed_variables(deck)) columns.push_back(column_of(deck, v));
+  std::filesystem::create_directories(out_dir);
+  CsvRows rows(out_dir / "trajectory.csv", columns, deck.units);
+  const sim::FlightResult result = sim::fly(deck, &rows);
+  rows.commit();
+  output::write_file_atomically(out_dir / "summary.json", output::summary_json(summary_of(deck, result, columns)));
+
+  print_event_table(result, columns, deck.units);
+  const bool done = result.end == sim::FlightEnd::final_event;
+  fmt::print(done ? stdout : stderr, "{}{}\n", done ? "" : "trajectory aborted: ", result.reason);
+  fmt::print("{} steps ({} more while locating events); outputs in {}\n", result.steps, result.trial_steps,
+             out_dir.string());
+  return done ? 0 : 4;
+}
+
+}  // namespace openpost::app

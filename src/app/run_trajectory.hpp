@@ -1,0 +1,18 @@
+#pragma once
+// `openpost run` once the deck is read: fly it, write trajectory.csv and summary.json to the
+// output folder (DECK.md section 5) and the event table to standard output.
+
+#include <filesystem>
+
+#include "openpost/input/deck.hpp"
+
+namespace openpost::app {
+
+// The exit status: 0 the final event occurred, 4 the trajectory was aborted (a pseudo-abort or a
+// failure; the outputs hold everything up to it, and why).
+int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir);
+
+// The default output folder: the deck's path without its extension ("cases/drop.deck" -> "cases/drop").
+[[nodiscard]] std::filesystem::path default_output_dir(const std::filesystem::path& deck_path);
+
+}  // namespace openpost::app

@@ -1,0 +1,81 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "openpost/dynamics/equations_of_motion.hpp"
+#include "openpost/math/frames.hpp"
+#include "openpost/orbit/conic.hpp"
+#include "openpost/orbit/conic_variables.hpp"
+#include "openpost/planet/planet_position.hpp"
+#include "variable_groups.hpp"
+
+namespace openpost::dynamics {
+namespace {
+
+using namespace variable_groups;
+
+// Angle in [0, 2 pi).
+double wrap_positive(double angle_rad) {
+  const double wrapped = std::fmod(angle_rad, 2.0 * std::numbers::pi);
+  return wrapped < 0.0 ? wrapped + 2.0 * std::numbers::pi : wrapped;
+}
+
+// Flight-path angle and azimuth of a velocity (Eq. VII-7): gamma = sin^-1(u_r . u_v), positive
+// up; Az = tan^-1(v_East / v_North) in G, clockwise from North, in [0, 360) deg. Both 0 for a zero
+// velocity, the azimuth 0 for a vertical one.
+void set_heading(VariableValues& values, const Vec3& v_I, const Vec3& u_r, const Mat3& C_GI, VariableId gamma,
+                 VariableId azimuth) {
+  const double speed = v_I.norm();
+  const Vec3 v_G = C_GI * v_I;
+  values[gamma] = speed > 0.0 ? std::asin(std::clamp(u_r.dot(v_I) / speed, -1.0, 1.0)) : 0.0;
+  values[azimuth] = (v_G.x() != 0.0 || v_G.y() != 0.0) ? wrap_positive(std::atan2(v_G.y(), v_G.x())) : 0.0;
+}
+
+}  // namespace
+
+bool is_auxiliary_variable(VariableId variable) {
+  const std::string_view category = variable_info(variable).category;
+  return category == "orbit" || category == "range" ||
+         std::find(kAuxiliaryAngles.begin(), kAuxiliaryAngles.end(), variable) != kAuxiliaryAngles.end();
+}
+
+void evaluate_auxiliary(const FlightModel& model, VariableValues& values) {
+  const double t = values[kTime];
+  const Vec3 r_I = components(values, kPosition);
+  const Vec3 v_I = components(values, kVelocity);
+
+  // Latitudes and longitudes (Eqs. IV-1, VII-7): the exact geodetic latitude of the normal.
+  const planet::PlanetPosition where = planet::planet_position(model.spheroid, model.planet.rotation_rate_rad_s, r_I, t);
+  values[variable_id("GDLAT")] = where.geodetic_lat_rad;
+  values[variable_id("GCLAT")] = where.geocentric_lat_rad;
+  values[variable_id("LONG")] = where.relative_lon_rad;
+  values[variable_id("LONGI")] = wrap_positive(where.inertial_lon_rad);
+
+  // Flight-path angles and azimuths of the three velocities (Eq. VII-7).
+  const Vec3 u_r = r_I / where.radius_m;
+  const Mat3 C_GI = math::make_C_GI(r_I);
+  set_heading(values, v_I, u_r, C_GI, variable_id("GAMMAI"), variable_id("AZVELI"));
+  set_heading(values, components(values, kRelativeVelocity), u_r, C_GI, variable_id("GAMMAR"), variable_id("AZVELR"));
+  set_heading(values, components(values, kAirVelocity), u_r, C_GI, variable_id("GAMMAA"), variable_id("AZVELA"));
+
+  // Conic calculations (Eq. VII-1). The apsis altitudes are above the surface below the perigee
+  // (h_p = r_p - R_s(phi_p), h_a = r_a - R_s(phi_p)); an oblate spheroid's radius is the same at
+  // -phi_p, below the apogee.
+  const orbit::ConicElements conic = orbit::conic_elements(r_I, v_I, model.planet.mu_m3_s2);
+  orbit::set_conic_variables(conic, values);
+  const double surface_m = model.spheroid.surface_radius_m(conic.perigee_latitude_rad);
+  values[variable_id("ALTP")] = conic.perigee_radius_m - surface_m;
+  values[variable_id("ALTA")] = conic.apogee_radius_m - surface_m;
+
+  // Dot-product downrange (p. VII-2): the angle between the initial and the current position in
+  // the planet-fixed frame, times the mean of the surface radii below them.
+  const Vec3 r_E = math::make_C_EI(model.planet.rotation_rate_rad_s, t) * r_I;
+  const Vec3& r0_E = model.initial_position_E_m;
+  const double angle = std::atan2(r0_E.cross(r_E).norm(), r0_E.dot(r_E));
+  const double r0 = r0_E.norm();
+  const double surface0_m = r0 > 0.0 ? model.spheroid.surface_radius_from_sin_lat_m(r0_E.z() / r0)
+                                     : model.spheroid.equatorial_radius_m();
+  values[variable_id("DPRNG1")] = 0.5 * (surface0_m + values[kSurfaceRadius]) * angle;
+}
+
+}  // namespace openpost::dynamics

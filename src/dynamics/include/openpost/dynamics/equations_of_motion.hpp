@@ -1,0 +1,34 @@
+#pragma once
+// The equations of motion (manual Eqs. VI-2, VI-3) as one pure function of (t, x) and the phase's
+// FlightModel, assembled in a fixed order (STYLE.md P3):
+//   planet position -> velocities -> atmosphere and winds -> air data -> attitude
+//   -> aerodynamic forces -> gravity -> sensed acceleration -> hold-down -> user integrands.
+// Every variable it computes on the way is written to `values`, so what is printed, what event
+// criteria see and what was integrated come from the same evaluation.
+
+#include <span>
+
+#include "openpost/core/variable_values.hpp"
+#include "openpost/dynamics/flight_model.hpp"
+
+namespace openpost::dynamics {
+
+// dx/dt at (t, x) into `dxdt` (sized like x), and the position, velocity, air-data, attitude,
+// force and vehicle variables into `values`. Throws DiagnosticError when a table under
+// OUTSIDE = 'ERROR' is asked for a value outside its breakpoints.
+void evaluate_derivative(const FlightModel& model, double t, std::span<const double> x, std::span<double> dxdt,
+                         VariableValues& values);
+
+// The outputs the derivative does not need (conic elements, Eq. VII-1; dot-product downrange,
+// VII-2), from the position and velocity that evaluate_derivative left in `values`.
+void evaluate_auxiliary(const FlightModel& model, VariableValues& values);
+
+// Whether evaluate_auxiliary, not evaluate_derivative, computes `variable` (the "orbit" and
+// "range" variables of the dictionary).
+[[nodiscard]] bool is_auxiliary_variable(VariableId variable);
+
+// Both, for printing and event criteria: every variable the dictionary defines at (t, x).
+void evaluate_all(const FlightModel& model, double t, std::span<const double> x, std::span<double> dxdt,
+                  VariableValues& values);
+
+}  // namespace openpost::dynamics

@@ -1,0 +1,84 @@
+#pragma once
+// The dictionary variables the equations of motion and the auxiliary calculations write, by id
+// (resolved at compile time: a misspelt name does not compile).
+
+#include <array>
+#include <cstddef>
+
+#include "openpost/core/linear_algebra.hpp"
+#include "openpost/core/variable_values.hpp"
+
+namespace openpost::dynamics::variable_groups {
+
+using Triple = std::array<VariableId, 3>;
+
+inline constexpr VariableId kTime = variable_id("TIME");
+inline constexpr VariableId kPhaseTime = variable_id("TDURP");
+inline constexpr Triple kPosition{variable_id("XI"), variable_id("YI"), variable_id("ZI")};
+inline constexpr VariableId kRadius = variable_id("GCRAD");
+inline constexpr VariableId kSurfaceRadius = variable_id("RS");
+inline constexpr VariableId kAltitude = variable_id("ALTITO");
+inline constexpr Triple kVelocity{variable_id("VXI"), variable_id("VYI"), variable_id("VZI")};
+inline constexpr VariableId kInertialSpeed = variable_id("VELI");
+inline constexpr Triple kRelativeVelocity{variable_id("VRXI"), variable_id("VRYI"), variable_id("VRZI")};
+inline constexpr Triple kRelativeVelocityG{variable_id("UR"), variable_id("VR"), variable_id("WR")};
+inline constexpr VariableId kRelativeSpeed = variable_id("VELR");
+inline constexpr Triple kWind{variable_id("WXI"), variable_id("WYI"), variable_id("WZI")};
+inline constexpr Triple kAirVelocity{variable_id("VAXI"), variable_id("VAYI"), variable_id("VAZI")};
+inline constexpr VariableId kAirspeed = variable_id("VELA");
+inline constexpr VariableId kPressure = variable_id("PRES");
+inline constexpr VariableId kDensity = variable_id("DENS");
+inline constexpr VariableId kTemperature = variable_id("TEMP");
+inline constexpr VariableId kSpeedOfSound = variable_id("CS");
+inline constexpr VariableId kMach = variable_id("MACH");
+inline constexpr VariableId kDynamicPressure = variable_id("DYNP");
+inline constexpr VariableId kReynolds = variable_id("REYNO");
+inline constexpr VariableId kAlpha = variable_id("ALPHA");
+inline constexpr VariableId kBeta = variable_id("BETA");
+inline constexpr VariableId kBank = variable_id("BNKANG");
+inline constexpr VariableId kTotalAlpha = variable_id("ALPTOT");
+inline constexpr VariableId kCd = variable_id("CD");
+inline constexpr VariableId kCl = variable_id("CL");
+inline constexpr VariableId kCy = variable_id("CY");
+inline constexpr VariableId kCa = variable_id("CA");
+inline constexpr VariableId kCn = variable_id("CN");
+inline constexpr VariableId kDrag = variable_id("DRAG");
+inline constexpr VariableId kLift = variable_id("LIFT");
+inline constexpr VariableId kSide = variable_id("SIDE");
+inline constexpr Triple kAeroForceB{variable_id("FAXB"), variable_id("FAYB"), variable_id("FAZB")};
+inline constexpr VariableId kThrust = variable_id("THRUST");
+inline constexpr Triple kGravity{variable_id("GXI"), variable_id("GYI"), variable_id("GZI")};
+inline constexpr VariableId kGravityMagnitude = variable_id("GMAG");
+inline constexpr Triple kSensed{variable_id("ASXI"), variable_id("ASYI"), variable_id("ASZI")};
+inline constexpr VariableId kSensedMagnitude = variable_id("ASM");
+inline constexpr VariableId kMass = variable_id("MASS");
+inline constexpr VariableId kWeight = variable_id("WEIGHT");
+inline constexpr VariableId kPropellant = variable_id("WPROP");
+inline constexpr VariableId kWeightRate = variable_id("WDOT");
+
+// Written by evaluate_auxiliary (besides the "orbit" and "range" categories).
+inline constexpr std::array kAuxiliaryAngles{
+    variable_id("GDLAT"),  variable_id("GCLAT"),  variable_id("LONG"),   variable_id("LONGI"),
+    variable_id("GAMMAI"), variable_id("AZVELI"), variable_id("GAMMAR"), variable_id("AZVELR"),
+    variable_id("GAMMAA"), variable_id("AZVELA"),
+};
+
+// INTG1, INTG2, ... follow one another in the dictionary.
+inline constexpr std::size_t kMaxUserIntegrals = 10;
+static_assert(static_cast<std::size_t>(variable_id("INTG10")) ==
+              static_cast<std::size_t>(variable_id("INTG1")) + kMaxUserIntegrals - 1);
+[[nodiscard]] constexpr VariableId user_integral(std::size_t i) {
+  return static_cast<VariableId>(static_cast<std::size_t>(variable_id("INTG1")) + i);
+}
+
+inline void set_components(VariableValues& values, const Triple& ids, const Vec3& v) {
+  values[ids[0]] = v.x();
+  values[ids[1]] = v.y();
+  values[ids[2]] = v.z();
+}
+
+[[nodiscard]] inline Vec3 components(const VariableValues& values, const Triple& ids) {
+  return {values[ids[0]], values[ids[1]], values[ids[2]]};
+}
+
+}  // namespace openpost::dynamics::variable_groups

@@ -1,0 +1,10 @@
+openpost_add_domain(sim
+  SOURCES
+    # one phase's models and settings from the deck (STYLE.md P2)
+    phase_setup.cpp
+    initial_conditions.cpp
+    event_specs.cpp
+    # the propagation loop: phases, events, pseudo-aborts (manual Section VI)
+    flight.cpp
+  DEPENDS core math integrators planet atmosphere vehicle events orbit dynamics input
+  LIBS fmt::fmt)

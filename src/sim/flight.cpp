@@ -1,0 +1,400 @@
+#include "openpost/sim/flight.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <fmt/format.h>
+#include <variant>
+
+#include "event_specs.hpp"
+#include "initial_conditions.hpp"
+#include "openpost/dynamics/equations_of_motion.hpp"
+#include "openpost/dynamics/state_layout.hpp"
+#include "openpost/events/crossing.hpp"
+#include "openpost/events/criterion_tolerance.hpp"
+#include "openpost/events/event_schedule.hpp"
+#include "openpost/events/locate_failure.hpp"
+#include "openpost/input/schema.hpp"
+#include "openpost/integrators/rk4.hpp"
+#include "openpost/integrators/shanks8.hpp"
+#include "openpost/sim/messages.hpp"
+#include "phase_setup.hpp"
+
+namespace openpost::sim {
+namespace {
+
+using Stepper = std::variant<integrators::Rk4, integrators::Shanks8>;
+using integrators::DerivativeStatus;
+
+// Two times closer than this are the same instant (print times against event times).
+constexpr double kSameTime_s = 1e-9;
+
+// The derivative as the integrators see it: a table asked outside its range under
+// OUTSIDE = 'ERROR' stops the step with the table's own message.
+struct PhaseSystem {
+  const dynamics::FlightModel* model;
+  VariableValues* scratch;
+  std::optional<Diagnostic>* error;
+  DerivativeStatus operator()(double t, std::span<const double> x, std::span<double> dxdt) const {
+    try {
+      dynamics::evaluate_derivative(*model, t, x, dxdt, *scratch);
+      return DerivativeStatus::ok;
+    } catch (const DiagnosticError& e) {
+      *error = e.diagnostic();
+      return DerivativeStatus::fatal;
+    }
+  }
+};
+
+// A pseudo-abort (manual p. VI-1): MAXTIM, ALTMAX, ALTMIN, watched like an event.
+struct AbortLimit {
+  std::string_view input;
+  VariableId variable;
+  double limit;
+  events::CrossingDirection direction;
+};
+
+// What is watched inside a step: an event of the schedule or an abort limit.
+struct Watch {
+  VariableId variable;
+  double target;
+  double tolerance;
+  events::CrossingDirection direction;
+  std::optional<std::size_t> event;  // index into the schedule; empty for an abort limit
+  std::size_t abort = 0;             // index into the abort limits
+};
+
+std::string number_text(double v) { return fmt::format("{}", v); }
+
+class Flight {
+ public:
+  Flight(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options)
+      : deck_(deck), observer_(observer), options_(options) {}
+
+  FlightResult run() {
+    try {
+      if (start())
+        while (step()) {
+        }
+    } catch (const DiagnosticError& e) {
+      fail(make_diagnostic(messages::step_failed, number_text(active_.event_number), t_, e.diagnostic().message));
+    }
+    // A failed trajectory's last row is its last good state, where the failing step began.
+    if (result_.end == FlightEnd::failed && !result_.events.empty()) {
+      dynamics::evaluate_auxiliary(setup_->model, values_);
+      if (observer_) observer_->row(values_, std::nullopt);
+    }
+    result_.final_values = values_;
+    return std::move(result_);
+  }
+
+ private:
+  // Event 1: the first phase, the initial state, and the events that start being watched.
+  bool start() {
+    active_ = deck_.phases.front();
+    Diagnostics problems;
+    std::optional<PhaseSetup> setup = build_phase(deck_, active_, 0.0, Vec3::Zero(), problems);
+    if (!setup) return fail(make_diagnostic(messages::phase_not_built, number_text(active_.event_number), 0.0,
+                                            first_error_text(problems)));
+    setup_ = std::move(*setup);
+    try {
+      x_ = initial_state(active_.inputs, *setup_);
+    } catch (const DiagnosticError& e) {
+      return fail(make_diagnostic(messages::initial_state, e.diagnostic().message));
+    }
+    initial_position_E_m_ = dynamics::position_I(x_);  // E and I coincide at t = 0
+    setup_->model.initial_position_E_m = initial_position_E_m_;
+    if (!(x_[dynamics::kMassIndex] > 0.0) && setup_->model.aerodynamics.form != vehicle::AeroForm::none)
+      return fail(make_diagnostic(messages::initial_state,
+                                  "the vehicle has aerodynamics but no mass: give WGTSG (its weight) in event 1"));
+    t_ = 0.0;
+    schedule_.emplace(event_specs(deck_), deck_.phases.front().inputs.real(input::input_id("FESN")).value_or(0.0));
+    begin_phase_run();
+    record_event(0);
+    std::vector<std::size_t> started;
+    for (const events::Monitored& m : schedule_->monitored()) started.push_back(m.index);
+    return occur_met_at_start(std::move(started));
+  }
+
+  // One step of the phase, shortened to land on the next print time, with the events and aborts
+  // it brackets located inside it. False when the trajectory has ended.
+  bool step() {
+    if (schedule_->finished()) return false;
+    if (++phase_steps_ > options_.max_steps_per_phase)
+      return fail(make_diagnostic(messages::too_many_steps, number_text(active_.event_number), t_,
+                                  options_.max_steps_per_phase));
+    collect_watches();
+    if (watches_.empty())
+      return fail(make_diagnostic(messages::no_event_left, number_text(active_.event_number), t_,
+                                  number_text(schedule_->spec(schedule_->final_index()).number)));
+    double dt = setup_->step_s;
+    bool lands_on_print = false;
+    if (setup_->print_interval_s > 0.0 && next_print_s_ - t_ <= dt * (1.0 + 1e-12)) {
+      dt = next_print_s_ - t_;
+      lands_on_print = true;
+    }
+    const double t0 = t_;
+    x_start_ = x_;
+    values_start_ = values_;
+    if (!advance(t0, x_, dt, values_)) return false;
+    ++result_.steps;
+    t_ = t0 + dt;
+
+    // The watches this step brackets; the earliest is located first (Eq. VI-1).
+    std::optional<double> t_hit;
+    std::size_t first = 0;
+    for (std::size_t w = 0; w < watches_.size(); ++w) {
+      const Watch& watch = watches_[w];
+      const double g0 = values_start_[watch.variable] - watch.target;
+      const double g1 = values_[watch.variable] - watch.target;
+      if (!events::crosses(g0, g1, watch.tolerance, watch.direction)) continue;
+      const std::optional<double> t_w = locate(watch, t0, t_, g0, g1);
+      if (!t_w) return false;
+      if (!t_hit || *t_w < *t_hit) {
+        t_hit = *t_w;
+        first = w;
+      }
+    }
+    if (!t_hit) {
+      if (lands_on_print) print_row();
+      return true;
+    }
+    // Fly to the located time from the step's start, and take every watch met there.
+    x_ = x_start_;
+    if (*t_hit != t0 && !advance(t0, x_, *t_hit - t0, values_)) return false;
+    if (*t_hit == t0) values_ = values_start_;
+    t_ = *t_hit;
+    std::vector<std::size_t> met{first};
+    for (std::size_t w = 0; w < watches_.size(); ++w) {
+      if (w == first) continue;
+      const Watch& watch = watches_[w];
+      const double g0 = values_start_[watch.variable] - watch.target;
+      const double g = values_[watch.variable] - watch.target;
+      if (std::abs(g) <= watch.tolerance || events::brackets(g0, g, watch.direction)) met.push_back(w);
+    }
+    if (std::abs(t_ - next_print_s_) <= kSameTime_s) advance_print_time();  // the event row is the print row
+    for (std::size_t w : met)
+      if (!watches_[w].event) return abort(watches_[w]);
+    std::vector<std::size_t> indices;
+    for (std::size_t w : met) indices.push_back(*watches_[w].event);
+    return occur(std::move(indices));
+  }
+
+  // The time inside [t0, t1] where `watch` is met, by re-flying from the step's start.
+  std::optional<double> locate(const Watch& watch, double t0, double t1, double g0, double g1) {
+    bool failed = false;
+    const auto g = [&](double t) {
+      x_trial_ = x_start_;
+      ++result_.trial_steps;
+      if (t == t0) return g0;
+      if (!advance(t0, x_trial_, t - t0, values_trial_)) {
+        failed = true;
+        return 0.0;  // ends the search: `failed` reports it
+      }
+      return values_trial_[watch.variable] - watch.target;
+    };
+    events::LocateSettings settings;
+    settings.criterion_tolerance = watch.tolerance;
+    const events::LocateResult found = events::locate_crossing(g, t0, g0, t1, g1, settings);
+    if (failed) return std::nullopt;
+    if (found.ok()) return found.t;
+    if (watch.event)
+      fail(events::locate_failure_diagnostic(found, schedule_->spec(*watch.event), watch.target, active_.event_number,
+                                             deck_.units));
+    else
+      fail(make_diagnostic(messages::abort_not_located, abort_limits_[watch.abort].input,
+                           variable_info(watch.variable).name, watch.target, number_text(active_.event_number), t0, t1,
+                           found.evaluations));
+    return std::nullopt;
+  }
+
+  // One integration step of x from t by dt, and every variable at its end.
+  bool advance(double t, std::vector<double>& x, double dt, VariableValues& values) {
+    std::optional<Diagnostic> error;
+    PhaseSystem system{&setup_->model, &scratch_, &error};
+    const integrators::StepResult r =
+        std::visit([&](auto& s) { return s.step(system, t, std::span<double>(x), dt); }, *stepper_);
+    if (!r.ok()) {
+      const Diagnostic cause =
+          error ? *error : std::visit([&](const auto& s) { return s.failure_diagnostic(r, t, dt); }, *stepper_);
+      return fail(make_diagnostic(messages::step_failed, number_text(active_.event_number), t, cause.message));
+    }
+    values = scratch_;  // the stepper's last evaluation is at the step's end
+    if (watches_need_auxiliary_) dynamics::evaluate_auxiliary(setup_->model, values);
+    return true;
+  }
+
+  // Applies the occurrences of the schedule's events `indices` at t_, in number order; each
+  // starts its phase. Then the events that started being watched and are met already occur too.
+  bool occur(std::vector<std::size_t> indices) {
+    std::vector<std::size_t> started;
+    for (std::size_t index : schedule_->order_simultaneous(indices)) {
+      if (!schedule_->is_monitored(index)) continue;
+      const events::OccurrenceEffects effects = schedule_->occur(index);
+      if (!start_phase(index)) return false;
+      if (schedule_->finished()) {
+        result_.end = FlightEnd::final_event;
+        result_.reason = fmt::format("final event {} at t = {} s", number_text(schedule_->spec(index).number), t_);
+        return false;
+      }
+      started.insert(started.end(), effects.started.begin(), effects.started.end());
+    }
+    return occur_met_at_start(std::move(started));
+  }
+
+  bool occur_met_at_start(std::vector<std::size_t> started) {
+    std::vector<std::size_t> met;
+    for (std::size_t index : started) {
+      if (!schedule_->is_monitored(index)) continue;
+      for (const events::Monitored& m : schedule_->monitored())
+        if (m.index == index && m.direction == events::CrossingDirection::either &&
+            events::met_at_start(values_[m.criterion] - m.target, m.tolerance))
+          met.push_back(index);
+    }
+    return met.empty() ? true : occur(std::move(met));
+  }
+
+  // The phase of event `index`: its group's inputs over those in force (the carry-over rule).
+  bool start_phase(std::size_t index) {
+    const input::Phase& group = deck_.phases.at(index);
+    input::Phase next = group;
+    next.inputs = group.own_inputs;
+    next.inputs.carry(active_.inputs);
+    Diagnostics problems;
+    std::optional<PhaseSetup> setup = build_phase(deck_, next, t_, initial_position_E_m_, problems);
+    if (!setup)
+      return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, first_error_text(problems)));
+    active_ = std::move(next);
+    setup_ = std::move(*setup);
+    begin_phase_run();
+    record_event(index);
+    // User integrals over a phase start again after the event, whose row shows the phase it ends.
+    bool restarted = false;
+    for (std::size_t i = 0; i < setup_->model.integrands.size(); ++i)
+      if (active_.inputs.text(input::input_id("INTGSP"), i + 1).value_or("FLIGHT") == "PHASE") {
+        x_[dynamics::kFirstIntegralIndex + i] = 0.0;
+        restarted = true;
+      }
+    if (restarted) dynamics::evaluate_all(setup_->model, t_, x_, dxdt_, values_);
+    return true;
+  }
+
+  // The stepper, scratch space and print clock of the phase that starts at t_, and every
+  // variable at its start with its models.
+  void begin_phase_run() {
+    const std::size_t n = x_.size();
+    if (setup_->integrator == IntegratorKind::rk8)
+      stepper_.emplace(std::in_place_type<integrators::Shanks8>, n);
+    else
+      stepper_.emplace(std::in_place_type<integrators::Rk4>, n);
+    dxdt_.assign(n, 0.0);
+    phase_start_s_ = t_;
+    print_count_ = 0;
+    phase_steps_ = 0;
+    advance_print_time();
+    dynamics::evaluate_all(setup_->model, t_, x_, dxdt_, values_);
+    abort_limits_.clear();
+    const auto limit = [&](std::string_view input, VariableId v, const std::optional<double>& value,
+                           events::CrossingDirection direction) {
+      if (value) abort_limits_.push_back(AbortLimit{input, v, *value, direction});
+    };
+    limit("MAXTIM", variable_id("TIME"), setup_->max_time_s, events::CrossingDirection::increasing);
+    limit("ALTMAX", variable_id("ALTITO"), setup_->max_altitude_m, events::CrossingDirection::increasing);
+    limit("ALTMIN", variable_id("ALTITO"), setup_->min_altitude_m, events::CrossingDirection::decreasing);
+  }
+
+  void collect_watches() {
+    watches_.clear();
+    watches_need_auxiliary_ = false;
+    for (const events::Monitored& m : schedule_->monitored())
+      watches_.push_back(Watch{m.criterion, m.target, m.tolerance, m.direction, m.index, 0});
+    for (std::size_t a = 0; a < abort_limits_.size(); ++a) {
+      const AbortLimit& limit = abort_limits_[a];
+      watches_.push_back(Watch{limit.variable, limit.limit, events::default_criterion_tolerance(limit.variable),
+                               limit.direction, std::nullopt, a});
+    }
+    for (const Watch& w : watches_) watches_need_auxiliary_ = watches_need_auxiliary_ || dynamics::is_auxiliary_variable(w.variable);
+  }
+
+  void advance_print_time() {
+    ++print_count_;
+    next_print_s_ = setup_->print_interval_s > 0.0
+                        ? phase_start_s_ + static_cast<double>(print_count_) * setup_->print_interval_s
+                        : std::numeric_limits<double>::infinity();
+  }
+
+  void print_row() {
+    dynamics::evaluate_auxiliary(setup_->model, values_);
+    if (observer_) observer_->row(values_, std::nullopt);
+    advance_print_time();
+  }
+
+  void record_event(std::size_t index) {
+    const double number = schedule_->spec(index).number;
+    result_.events.push_back(EventOccurrence{number, t_, values_});
+    if (observer_) observer_->row(values_, number);
+  }
+
+  bool abort(const Watch& watch) {
+    const AbortLimit& limit = abort_limits_[watch.abort];
+    dynamics::evaluate_auxiliary(setup_->model, values_);
+    if (observer_) observer_->row(values_, std::nullopt);
+    result_.end = FlightEnd::aborted;
+    result_.reason = fmt::format("{} = {} reached ({} = {}) at t = {} s in the phase of event {}", limit.input,
+                                 limit.limit, variable_info(limit.variable).name, values_[limit.variable], t_,
+                                 number_text(active_.event_number));
+    return false;
+  }
+
+  bool fail(Diagnostic d) {
+    result_.end = FlightEnd::failed;
+    result_.reason = d.message;
+    result_.failure = std::move(d);
+    return false;
+  }
+
+  static std::string first_error_text(const Diagnostics& problems) {
+    for (const Diagnostic& d : problems.items())
+      if (d.severity == Severity::error) return format_diagnostic(d);
+    return "unknown problem";
+  }
+
+  const input::Deck& deck_;
+  TrajectoryObserver* observer_;
+  FlightOptions options_;
+  FlightResult result_;
+  input::Phase active_;
+  std::optional<PhaseSetup> setup_;
+  std::optional<events::EventSchedule> schedule_;
+  std::optional<Stepper> stepper_;
+  std::vector<AbortLimit> abort_limits_;
+  std::vector<Watch> watches_;
+  bool watches_need_auxiliary_ = false;  // a watched variable is an auxiliary output
+  std::vector<double> x_, x_start_, x_trial_, dxdt_;
+  VariableValues values_, values_start_, values_trial_, scratch_;
+  Vec3 initial_position_E_m_ = Vec3::Zero();
+  double t_ = 0.0;
+  double phase_start_s_ = 0.0;
+  double next_print_s_ = 0.0;
+  std::size_t print_count_ = 0;
+  std::size_t phase_steps_ = 0;
+};
+
+}  // namespace
+
+FlightResult fly(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options) {
+  return Flight(deck, observer, options).run();
+}
+
+std::vector<VariableId> print_columns(const input::Deck& deck) {
+  std::vector<VariableId> columns;
+  constexpr input::InputId kPrint = input::input_id("PRNT");
+  for (const input::Phase& phase : deck.phases)
+    if (const input::InputValue* list = phase.inputs.find(kPrint))
+      for (std::size_t e = 1; e <= list->elements.size(); ++e)
+        if (const std::optional<VariableId> v = phase.inputs.variable(kPrint, e))
+          if (std::find(columns.begin(), columns.end(), *v) == columns.end()) columns.push_back(*v);
+  return columns;
+}
+
+}  // namespace openpost::sim

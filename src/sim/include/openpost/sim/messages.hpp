@@ -1,0 +1,55 @@
+#pragma once
+// The simulation's message catalog (STYLE.md P10): what stops a trajectory, always with the
+// phase (the event that started it), the time and the cause. Identifiers are stable.
+
+#include <array>
+
+#include "openpost/core/diagnostic.hpp"
+
+namespace openpost::sim::messages {
+
+// {0} MAXTIM, ALTMAX or ALTMIN, {1} the variable, {2} the limit (SI), {3} phase's event,
+// {4} t at the start of the step, {5} t at its end, {6} evaluations
+inline constexpr MessageSpec abort_not_located{
+    "SIM_ABORT_NOT_LOCATED", Severity::error,
+    "the pseudo-abort {0} ({1} = {2}) could not be located in the phase of event {3} inside the "
+    "step from t = {4} s to {5} s after {6} evaluations"};
+
+// {0} phase's event, {1} t (s), {2} the cause (a diagnostic's text)
+inline constexpr MessageSpec step_failed{
+    "SIM_STEP_FAILED", Severity::error,
+    "the trajectory stopped in the phase of event {0} at t = {1} s: {2}"};
+
+// {0} the event, {1} t (s), {2} the cause
+inline constexpr MessageSpec phase_not_built{
+    "SIM_PHASE_NOT_BUILT", Severity::error,
+    "event {0} occurred at t = {1} s, but the phase it starts cannot be set up: {2}"};
+
+// {0} the cause
+inline constexpr MessageSpec initial_state{
+    "SIM_INITIAL_STATE", Severity::error, "the initial state cannot be formed: {0}"};
+
+// {0} phase's event, {1} t (s), {2} the final event number (FESN)
+inline constexpr MessageSpec no_event_left{
+    "SIM_NO_EVENT_LEFT", Severity::error,
+    "in the phase of event {0} at t = {1} s no event is left that could end the trajectory, and "
+    "the final event {2} has not occurred: add an event, or check the event types"};
+
+// {0} phase's event, {1} t (s), {2} step limit
+inline constexpr MessageSpec too_many_steps{
+    "SIM_TOO_MANY_STEPS", Severity::error,
+    "the phase of event {0} reached t = {1} s after {2} steps without its next event: the event "
+    "is probably never reached (check CRITR and VALUE, or set MAXTIM)"};
+
+// {0} table, {1} its argument or multiplier, {2} phase's event
+inline constexpr MessageSpec table_reads_forces{
+    "SIM_TABLE_READS_FORCES", Severity::error,
+    "aerodynamic table '{0}' takes {1}, which is computed from the aerodynamic coefficients "
+    "themselves (phase of event {2}): a coefficient table may take any variable but the forces "
+    "and accelerations"};
+
+inline constexpr std::array all_messages{
+    abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps, table_reads_forces,
+};
+
+}  // namespace openpost::sim::messages

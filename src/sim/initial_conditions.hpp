@@ -1,0 +1,17 @@
+#pragma once
+// The initial state from the first $GENDAT's initialization inputs (manual Eqs. VI-4 to VI-13):
+// exactly one position option and one velocity option (the deck reader has checked that), or
+// the orbital parameters, which give both.
+
+#include <vector>
+
+#include "openpost/input/deck.hpp"
+#include "phase_setup.hpp"
+
+namespace openpost::sim {
+
+// x at t = 0 (state_layout.hpp), integrals 0. Throws DiagnosticError (SIM_INITIAL_STATE) when no
+// state has those inputs.
+[[nodiscard]] std::vector<double> initial_state(const input::InputSet& first_event, const PhaseSetup& setup);
+
+}  // namespace openpost::sim

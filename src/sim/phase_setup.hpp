@@ -1,0 +1,37 @@
+#pragma once
+// One phase's models and run settings, from the inputs in force when it starts (STYLE.md P2):
+// the FlightModel of the equations of motion, the integrator and step, the print list and
+// interval, and the pseudo-abort limits.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "openpost/core/diagnostic.hpp"
+#include "openpost/core/variables.hpp"
+#include "openpost/dynamics/flight_model.hpp"
+#include "openpost/input/deck.hpp"
+
+namespace openpost::sim {
+
+enum class IntegratorKind { rk4, rk8 };
+
+struct PhaseSetup {
+  dynamics::FlightModel model;
+  IntegratorKind integrator = IntegratorKind::rk4;
+  double step_s = 1.0;
+  std::vector<VariableId> print_variables;
+  double print_interval_s = 0.0;  // 0: events only
+  std::optional<double> max_time_s;       // MAXTIM
+  std::optional<double> max_altitude_m;   // ALTMAX
+  std::optional<double> min_altitude_m;   // ALTMIN
+};
+
+// The setup of `phase` (its inputs after the carry-over rule) starting at `start_time_s`, for a
+// flight that began at the planet-fixed position `initial_position_E_m`. Every problem is
+// appended to `out` (then the result is empty).
+[[nodiscard]] std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phase& phase,
+                                                    double start_time_s, const Vec3& initial_position_E_m,
+                                                    Diagnostics& out);
+
+}  // namespace openpost::sim

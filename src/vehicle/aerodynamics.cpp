@@ -1,0 +1,105 @@
+#include "openpost/vehicle/aerodynamics.hpp"
+
+#include <cmath>
+#include <utility>
+
+#include "openpost/vehicle/messages.hpp"
+
+namespace openpost::vehicle {
+
+namespace {
+
+// The deck inputs of the three sums of a form, for messages.
+struct CoefficientNames {
+  std::string_view drag_or_axial, lift_or_normal, side;
+};
+
+CoefficientNames coefficient_names(AeroForm form) {
+  if (form == AeroForm::axial_normal) return {"CAT", "CNT", "CYT"};
+  return {"CDT", "CLT", "CYT"};
+}
+
+void report_invalid(AeroForm form, std::string_view setting, double value, std::string_view requirement,
+                    Diagnostics& out) {
+  Diagnostic d = make_diagnostic(messages::aero_setting_invalid, aero_form_name(form), setting, value, requirement);
+  d.key_path = std::string(setting);
+  d.expected = std::string(requirement);
+  out.add(std::move(d));
+}
+
+}  // namespace
+
+std::string_view aero_form_name(AeroForm form) {
+  switch (form) {
+    case AeroForm::lift_drag: return "LIFTDRAG";
+    case AeroForm::axial_normal: return "AXIALNORMAL";
+    case AeroForm::none: break;
+  }
+  return "NONE";
+}
+
+std::optional<AerodynamicsModel> make_aerodynamics(const AerodynamicsSettings& settings, Diagnostics& out) {
+  AerodynamicsModel model;
+  model.form = settings.form;
+  model.reference_area_m2 = settings.reference_area_m2;
+  model.reference_length_m = settings.reference_length_m;
+  bool clean = true;
+  if (!(std::isfinite(settings.reference_length_m) && settings.reference_length_m >= 0.0)) {
+    report_invalid(settings.form, "LREF", settings.reference_length_m, "a finite number >= 0", out);
+    clean = false;
+  }
+  if (settings.form == AeroForm::none) {
+    if (!clean) return std::nullopt;
+    return model;
+  }
+
+  if (!(std::isfinite(settings.reference_area_m2) && settings.reference_area_m2 > 0.0)) {
+    report_invalid(settings.form, "SREF", settings.reference_area_m2, "a finite number > 0", out);
+    clean = false;
+  }
+  const CoefficientNames names = coefficient_names(settings.form);
+  std::optional<CoefficientSum> drag_or_axial = make_coefficient_sum(names.drag_or_axial, settings.drag_or_axial, out);
+  std::optional<CoefficientSum> lift_or_normal =
+      make_coefficient_sum(names.lift_or_normal, settings.lift_or_normal, out);
+  std::optional<CoefficientSum> side = make_coefficient_sum(names.side, settings.side, out);
+  if (!clean || !drag_or_axial || !lift_or_normal || !side) return std::nullopt;
+  model.drag_or_axial = std::move(*drag_or_axial);
+  model.lift_or_normal = std::move(*lift_or_normal);
+  model.side = std::move(*side);
+  return model;
+}
+
+AeroCoefficients from_lift_drag(double cd, double cl, double cy, double alpha_rad) {
+  const double cos_a = std::cos(alpha_rad), sin_a = std::sin(alpha_rad);
+  return {cd, cl, cy, cd * cos_a - cl * sin_a, cd * sin_a + cl * cos_a};  // Eq. V-14
+}
+
+AeroCoefficients from_axial_normal(double ca, double cn, double cy, double alpha_rad) {
+  const double cos_a = std::cos(alpha_rad), sin_a = std::sin(alpha_rad);
+  return {ca * cos_a + cn * sin_a, cn * cos_a - ca * sin_a, cy, ca, cn};  // Eq. V-14, inverted
+}
+
+AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values, double dynamic_pressure_Pa,
+                              double alpha_rad) {
+  AeroForces f;
+  if (model.form == AeroForm::none) return f;
+  const double first = model.drag_or_axial.evaluate(values);  // Eqs. V-15, V-16
+  const double second = model.lift_or_normal.evaluate(values);
+  const double cy = model.side.evaluate(values);
+  f.coefficients = model.form == AeroForm::lift_drag ? from_lift_drag(first, second, cy, alpha_rad)
+                                                     : from_axial_normal(first, second, cy, alpha_rad);
+  const double qS = dynamic_pressure_Pa * model.reference_area_m2;
+  f.drag_N = qS * f.coefficients.cd;
+  f.lift_N = qS * f.coefficients.cl;
+  f.side_N = qS * f.coefficients.cy;
+  f.force_B_N = qS * Vec3(-f.coefficients.ca, f.coefficients.cy, -f.coefficients.cn);  // Eq. V-21
+  return f;
+}
+
+double total_angle_of_attack_rad(double alpha_rad, double beta_rad) {
+  // Eq. V-20 with V_A,B / V_A = (cos a cos b, sin b, sin a cos b): the angle whose cosine is the x part.
+  const double cb = std::cos(beta_rad);
+  return std::atan2(std::hypot(std::sin(alpha_rad) * cb, std::sin(beta_rad)), std::cos(alpha_rad) * cb);
+}
+
+}  // namespace openpost::vehicle

@@ -1,0 +1,3 @@
+openpost_add_unit_tests(dynamics
+  initial_state_test.cpp
+)
