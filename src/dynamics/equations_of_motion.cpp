@@ -115,14 +115,15 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   values[kSide] = aero.side_N;
   set_components(values, kAeroForceB, aero.force_B_N);
   values[kThrust] = 0.0;
-  const Vec3 force_I = C_BI.transpose() * aero.force_B_N;
 
   // Gravity (Eqs. IV-2 to IV-4) and the sensed acceleration, Eq. V-22. A massless vehicle (no
   // WGTSG) can only coast: the flight refuses one with aerodynamics.
   const Vec3 g_I = planet::gravity_acceleration_I(model.gravity, r_I);
   set_components(values, kGravity, g_I);
   values[kGravityMagnitude] = g_I.norm();
-  const Vec3 sensed_I = mass_kg > 0.0 ? Vec3(force_I / mass_kg) : Vec3::Zero();
+  const Vec3 sensed_B = mass_kg > 0.0 ? Vec3(aero.force_B_N / mass_kg) : Vec3::Zero();
+  const Vec3 sensed_I = C_BI.transpose() * sensed_B;  // Eq. VII-7: [IB]^-1 (A_TB + A_AB)
+  set_components(values, kSensedB, sensed_B);
   set_components(values, kSensed, sensed_I);
   values[kSensedMagnitude] = sensed_I.norm();
 

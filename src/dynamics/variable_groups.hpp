@@ -50,6 +50,7 @@ inline constexpr VariableId kThrust = variable_id("THRUST");
 inline constexpr Triple kGravity{variable_id("GXI"), variable_id("GYI"), variable_id("GZI")};
 inline constexpr VariableId kGravityMagnitude = variable_id("GMAG");
 inline constexpr Triple kSensed{variable_id("ASXI"), variable_id("ASYI"), variable_id("ASZI")};
+inline constexpr Triple kSensedB{variable_id("AXB"), variable_id("AYB"), variable_id("AZB")};
 inline constexpr VariableId kSensedMagnitude = variable_id("ASM");
 inline constexpr VariableId kMass = variable_id("MASS");
 inline constexpr VariableId kWeight = variable_id("WEIGHT");

@@ -144,6 +144,13 @@ void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out) {
   constexpr InputId kAero = input_id("AERO");
   for (const Phase& p : phases) {
     const std::string form = p.inputs.text(kAero).value_or("NONE");
+    constexpr InputId kArea = input_id("SREF");
+    const double area = p.inputs.real(kArea).value_or(0.0);
+    if (form != "NONE" && !(area > 0.0) && (p.inputs.set_here(kAero) || p.inputs.set_here(kArea))) {
+      const InputValue* where = p.inputs.set_here(kArea) ? p.inputs.find(kArea) : p.inputs.find(kAero);
+      report(out, make_diagnostic(msg::kAeroReferenceAreaMissing, form, area), where->loc,
+             fmt::format("{} / SREF", phase_label(p)), "SREF = <the reference area>");
+    }
     const InputId needed = form == "LIFTDRAG" ? input_id("CDT") : input_id("CAT");
     const std::optional<std::string> first_table = p.inputs.text(needed, 1);
     if (form == "NONE" || !p.inputs.set_here(kAero) || (first_table && !first_table->empty())) continue;

@@ -7,7 +7,7 @@ OUT=os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'tests'
 BASE_FIRST = """$GENDAT
   GDLAT = 28.5, LONG = -80.6, ALTITO = 1000.0,
   VELR = 100.0, GAMMAR = 10.0, AZVELR = 90.0,
-  WGTSG = 10000.0, FESN = 2,
+  WGTSG = 10000.0, SREF = 1.0, FESN = 2,
 {extra}$END
 """
 SECOND = "$GENDAT  EVENT = 2, CRITR = 'TIME', VALUE = 10.0  $END\n"
@@ -43,7 +43,7 @@ cases = {
  'first_event_criterion': ("a criterion on the first event", first("@@CRITR = 'TIME',") + SECOND),
  'repeat_incomplete': ("a repeating event without its count", first() + "$GENDAT  EVENT = 2, @@EVTYPE = 'REPEATING', CRITR = 'TIME', VALUE = 1.0, REPINC = 1.0  $END\n"),
  'repeat_not_repeating': ("a repeat count on a primary event", first() + "$GENDAT  EVENT = 2, CRITR = 'TIME', VALUE = 10.0, @@REPNUM = 3  $END\n"),
- 'fesn_missing': ("no final event number", "@@"+first().replace("WGTSG = 10000.0, FESN = 2,","WGTSG = 10000.0,") + SECOND),
+ 'fesn_missing': ("no final event number", "@@"+first().replace("SREF = 1.0, FESN = 2,","SREF = 1.0,") + SECOND),
  'fesn_no_such_event': ("a final event number that no event has", first().replace("FESN = 2","@@FESN = 3") + SECOND),
  'position_missing': ("no initial position", "@@"+first().replace("GDLAT = 28.5, LONG = -80.6, ALTITO = 1000.0,","") + SECOND),
  'position_conflict': ("two initial positions", first("@@XI = 6.4E6, YI = 0.0, ZI = 0.0,") + SECOND),
@@ -61,6 +61,7 @@ cases = {
  'table_value_count': ("a table with too few values", first("AERO = 'LIFTDRAG', CDT = 'CD',") + SECOND + "@@$TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 1.0, 2.0, F = 0.1, 0.1 $END\n"),
  'table_unknown_argument': ("a table argument that is not a variable", first("AERO = 'LIFTDRAG', CDT = 'CD',") + SECOND + "$TABLE NAME = 'CD', ARGS = @@'MACHNO', X = 0.0, 1.0, F = 0.1, 0.1 $END\n"),
  'aero_tables_missing': ("lift/drag aerodynamics without a drag table", first("@@AERO = 'LIFTDRAG',") + SECOND),
+ 'aero_reference_area_missing': ("aerodynamics without a reference area", first("AERO = 'LIFTDRAG', CDT = 'CD',").replace("SREF = 1.0,", "@@SREF = 0.0,") + SECOND + "$TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 1.0, F = 0.1, 0.1 $END\n"),
  'search_repeated': ("two $SEARCH groups", first() + SECOND + SEARCH.format(extra="") + "@@" + SEARCH.format(extra="")),
  'search_no_independent': ("a search without independent variables", first() + SECOND + "@@$SEARCH  DEPVR = 'ALTITO', DEPPH = 2, DEPVAL = 2000.0  $END\n"),
  'search_incomplete': ("an independent variable without its event", first() + SECOND + "$SEARCH  @@INDVR = 'WGTSG', DEPVR = 'ALTITO', DEPPH = 2, DEPVAL = 2000.0  $END\n"),
@@ -94,7 +95,7 @@ ids = {
  'velocity_conflict':'VELOCITY_CONFLICT','velocity_conflict_with_orbit':'VELOCITY_CONFLICT','velocity_incomplete':'VELOCITY_INCOMPLETE',
  'table_undefined':'TABLE_UNDEFINED','table_duplicate':'TABLE_DUPLICATE','table_values_missing':'TABLE_INPUT_MISSING',
  'table_breakpoints_not_increasing':'TABLE_BREAKPOINTS_NOT_INCREASING','table_value_count':'TABLE_VALUE_COUNT_MISMATCH',
- 'table_unknown_argument':'UNKNOWN_VARIABLE','aero_tables_missing':'AERO_TABLES_MISSING','search_repeated':'SEARCH_REPEATED',
+ 'table_unknown_argument':'UNKNOWN_VARIABLE','aero_tables_missing':'AERO_TABLES_MISSING','aero_reference_area_missing':'AERO_REFERENCE_AREA_MISSING','search_repeated':'SEARCH_REPEATED',
  'search_no_independent':'SEARCH_NO_INDEPENDENT','search_incomplete':'SEARCH_INCOMPLETE','search_no_such_event':'SEARCH_NO_SUCH_EVENT',
  'search_objective_incomplete':'SEARCH_OBJECTIVE_INCOMPLETE','search_no_start_value':'SEARCH_NO_START_VALUE',
  'search_input_not_at_event':'SEARCH_INPUT_NOT_AT_EVENT','unknown_group':'UNKNOWN_GROUP','monte_not_available':'MONTE_NOT_AVAILABLE',

@@ -16,6 +16,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "grid_values.hpp"
+
 #include "openpost/math/messages.hpp"
 
 namespace openpost::math {
@@ -48,17 +50,7 @@ TableSpec spec_from(std::vector<std::vector<double>> breakpoints,
   TableSpec spec = plain_spec("T", std::move(breakpoints), {});
   spec.interpolation = interpolation;
   spec.outside = outside;
-  std::size_t count = 1;
-  for (const auto& axis : spec.breakpoints) count *= axis.size();
-  for (std::size_t flat = 0; flat < count; ++flat) {
-    std::array<double, N> point{};
-    std::size_t rest = flat;
-    for (std::size_t axis = 0; axis < N; ++axis) {
-      point[axis] = spec.breakpoints[axis][rest % spec.breakpoints[axis].size()];
-      rest /= spec.breakpoints[axis].size();
-    }
-    spec.values.push_back(f(point));
-  }
+  spec.values = openpost::test::grid_values<N>(spec.breakpoints, f);
   return spec;
 }
 

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "grid_values.hpp"
 #include "openpost/math/table_spec.hpp"
 
 namespace openpost::vehicle::test_support {
@@ -23,17 +24,7 @@ math::TableSpec spec_from(std::string name, std::vector<std::string> arguments,
   spec.name = std::move(name);
   spec.argument_names = std::move(arguments);
   spec.breakpoints = std::move(breakpoints);
-  std::size_t count = 1;
-  for (const auto& axis : spec.breakpoints) count *= axis.size();
-  for (std::size_t flat = 0; flat < count; ++flat) {
-    std::array<double, N> point{};
-    std::size_t rest = flat;
-    for (std::size_t axis = 0; axis < N; ++axis) {
-      point[axis] = spec.breakpoints[axis][rest % spec.breakpoints[axis].size()];
-      rest /= spec.breakpoints[axis].size();
-    }
-    spec.values.push_back(f(point));
-  }
+  spec.values = openpost::test::grid_values<N>(spec.breakpoints, f);
   return spec;
 }
 

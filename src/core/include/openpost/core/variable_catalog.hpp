@@ -92,6 +92,9 @@ inline constexpr std::array kVariables = std::to_array<VariableInfo>({
     {"ASXI", D::acceleration, "forces", "sensed acceleration in the inertial frame, X component"},
     {"ASYI", D::acceleration, "forces", "sensed acceleration in the inertial frame, Y component"},
     {"ASZI", D::acceleration, "forces", "sensed acceleration in the inertial frame, Z component"},
+    {"AXB", D::acceleration, "forces", "sensed acceleration in the body frame, X component"},
+    {"AYB", D::acceleration, "forces", "sensed acceleration in the body frame, Y component"},
+    {"AZB", D::acceleration, "forces", "sensed acceleration in the body frame, Z component"},
     {"GMAG", D::acceleration, "forces", "magnitude of the gravitational acceleration (no centrifugal term) (OpenPOST name)"},
     // vehicle
     {"WEIGHT", D::force, "vehicle", "gross vehicle weight, mass x g0"},

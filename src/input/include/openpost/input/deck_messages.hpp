@@ -61,6 +61,8 @@ inline constexpr MessageSpec kTableRequired{"TABLE_INPUT_MISSING", S::error, "th
 inline constexpr MessageSpec kTableDimensionConflict{"TABLE_DIMENSION_CONFLICT", S::error,
                                                      "$TABLE '{}' gives a {} for {} but a {} for {}"};
 inline constexpr MessageSpec kAeroTablesMissing{"AERO_TABLES_MISSING", S::error, "AERO = '{}' needs the coefficient tables {}"};
+inline constexpr MessageSpec kAeroReferenceAreaMissing{"AERO_REFERENCE_AREA_MISSING", S::error,
+                                                       "AERO = '{}' needs a reference area SREF > 0 (it is {})"};
 // ---- environment
 inline constexpr MessageSpec kModelInputMissing{"MODEL_INPUT_MISSING", S::error, "{} = '{}' needs {}"};
 inline constexpr MessageSpec kWindFormConflict{"WIND_FORM_CONFLICT", S::error,
@@ -86,6 +88,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
     kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
     kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
+    kAeroReferenceAreaMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent,
 });
