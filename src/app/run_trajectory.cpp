@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <vector>
@@ -93,7 +94,16 @@ int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir
   for (VariableId v : printed_variables(deck)) columns.push_back(column_of(deck, v));
   std::filesystem::create_directories(out_dir);
   CsvRows rows(out_dir / "trajectory.csv", columns, deck.units);
-  const sim::FlightResult result = sim::fly(deck, &rows);
+  // On a long run, where the trajectory is, every few seconds (standard error).
+  sim::FlightOptions options;
+  auto last_report = std::chrono::steady_clock::now();
+  options.progress = [&](double time_s, double phase_event) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_report < std::chrono::seconds(2)) return;
+    last_report = now;
+    fmt::print(stderr, "  ... t = {:.3f} s, in the phase of event {}\n", time_s, phase_event);
+  };
+  const sim::FlightResult result = sim::fly(deck, &rows, options);
   rows.commit();
   output::write_file_atomically(out_dir / "summary.json", output::summary_json(summary_of(deck, result, columns)));
 

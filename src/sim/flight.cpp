@@ -129,7 +129,9 @@ class Flight {
                                   number_text(schedule_->spec(schedule_->final_index()).number)));
     double dt = setup_->step_s;
     bool lands_on_print = false;
-    if (setup_->print_interval_s > 0.0 && next_print_s_ - t_ <= dt * (1.0 + 1e-12)) {
+    // Land on the print time; a step that would leave a sliver before it (the rounding that
+    // accumulates in t over many steps) is stretched onto it instead, by at most 0.1 % of DT.
+    if (setup_->print_interval_s > 0.0 && next_print_s_ - t_ <= dt * (1.0 + 1e-3)) {
       dt = next_print_s_ - t_;
       lands_on_print = true;
     }
@@ -139,6 +141,8 @@ class Flight {
     if (!advance(t0, x_, dt, values_)) return false;
     ++result_.steps;
     t_ = t0 + dt;
+    if (options_.progress && result_.steps % options_.progress_every_steps == 0)
+      options_.progress(t_, active_.event_number);
 
     // The watches this step brackets; the earliest is located first (Eq. VI-1).
     std::optional<double> t_hit;

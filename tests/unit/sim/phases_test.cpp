@@ -99,6 +99,25 @@ $GENDAT EVENT = 4, CRITR = 'TDURP', VALUE = 1.0, ALPHA = 0.0 $END
   EXPECT_EQ(result.steps, 12u);  // DT = 0.25 s carried through all three phases
 }
 
+TEST(Phases, PrintTimesAreLandedOnWithoutSliverSteps) {
+  // 1000 s at DT = 0.01 s printing every 100 s: t accumulates ~1e-9 s of rounding per print
+  // interval, which must stretch the last step onto the print time rather than add a sliver.
+  struct Count : TrajectoryObserver {
+    std::size_t rows = 0;
+    void row(const VariableValues&, std::optional<double>) override { ++rows; }
+  } count;
+  const FlightResult result = fly_text(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'NONE', ALTP = 500000.0, ALTA = 500000.0, INC = 30.0,
+  DT = 0.01, PRNT = 'TIME', PRNC = 100.0, FESN = 2,
+$END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1000.0 $END
+)",
+                                       &count);
+  ASSERT_EQ(result.end, FlightEnd::final_event) << result.reason;
+  EXPECT_EQ(result.steps, 100000u);
+  EXPECT_EQ(count.rows, 11u);  // event 1, nine print times, event 2 at the tenth
+}
+
 TEST(HoldDown, VerticalTakeOffKeepsThePadPositionUntilRelease) {
   // Eq. VI-36: on the rotating Earth, under gravity, the vehicle stays on the pad for 60 s; then
   // event 2 releases it and it falls.

@@ -7,6 +7,7 @@
 //   sim::FlightResult result = sim::fly(deck, &rows);
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,6 +58,10 @@ struct FlightOptions {
   // A phase that takes more steps stops with SIM_TOO_MANY_STEPS (an event never reached); at
   // ~1 us a step, the default is ~20 s of computing.
   std::size_t max_steps_per_phase = 20'000'000;
+  // Called every `progress_every_steps` steps with the time and the event that began the phase,
+  // for progress reports on long runs; empty: none.
+  std::function<void(double time_s, double phase_event)> progress;
+  std::size_t progress_every_steps = 4096;
 };
 
 // Flies `deck` (validated by input::read_deck). `observer` may be null.
