@@ -61,6 +61,10 @@ inline constexpr MessageSpec kTableRequired{"TABLE_INPUT_MISSING", S::error, "th
 inline constexpr MessageSpec kTableDimensionConflict{"TABLE_DIMENSION_CONFLICT", S::error,
                                                      "$TABLE '{}' gives a {} for {} but a {} for {}"};
 inline constexpr MessageSpec kAeroTablesMissing{"AERO_TABLES_MISSING", S::error, "AERO = '{}' needs the coefficient tables {}"};
+inline constexpr MessageSpec kMassChangeNotModelled{
+    "MASS_CHANGE_NOT_MODELLED", S::warning,
+    "{} set at event {}: this version keeps the mass of event 1 (WGTSG + WPLD) for the whole flight; "
+    "staging and jettison come with the vehicle models"};
 inline constexpr MessageSpec kAeroReferenceAreaMissing{"AERO_REFERENCE_AREA_MISSING", S::error,
                                                        "AERO = '{}' needs a reference area SREF > 0 (it is {})"};
 // ---- environment
@@ -88,7 +92,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
     kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
     kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
-    kAeroReferenceAreaMissing,
+    kAeroReferenceAreaMissing, kMassChangeNotModelled,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent,
 });
