@@ -47,9 +47,9 @@ Invariants invariants(const FlightResult& result, std::size_t k) {
 }
 
 TEST(TwoBody, Rk8ConservesEnergyAndAngularMomentumOverTenOrbits) {
-  // 868 steps of 100 s per orbit. Shanks' local error at this step is far below rounding, so
-  // what is left is the rounding of ~8700 steps: ~1e-14 each, random-walk and drift well below
-  // the 1e-12.
+  // 867 steps of 10 s per orbit, 8670 in all. Shanks' local error at this step is far below
+  // rounding, so what is left is the rounding of the steps: measured 1.3e-15 (energy) and
+  // 1.4e-15 (angular momentum), against the 1e-12.
   const FlightResult result = fly_text(orbit_deck("RK8", 10.0, 10.0 * kPeriod));
   ASSERT_EQ(result.end, FlightEnd::final_event) << result.reason;
   const Invariants start = invariants(result, 0), end = invariants(result, 1);
@@ -62,7 +62,8 @@ TEST(TwoBody, OnePeriodReturnsToTheStart) {
   const FlightResult result = fly_text(orbit_deck("RK8", 10.0, kPeriod));
   ASSERT_EQ(result.end, FlightEnd::final_event) << result.reason;
   const Invariants start = invariants(result, 0), end = invariants(result, 1);
-  // The orbit closes: what is left is the integration error over 868 steps of 10 s, a few um.
+  // The orbit closes: what is left is the integration error over 867 steps of 10 s (measured
+  // 0.25 um and 2.3e-10 m/s).
   EXPECT_LT((end.r - start.r).norm(), 1e-5);
   EXPECT_LT((end.v - start.v).norm(), 1e-8);
 }
@@ -80,12 +81,14 @@ double order_of(std::string_view integrator, double steps) {
 }
 
 TEST(TwoBody, MeasuredOrderOfRk4IsFour) {
-  // 800 and 1600 steps per orbit: in the asymptotic range (200/400 still reads 4.19).
+  // 800 and 1600 steps per orbit: errors of 2.0 cm and 1.2 mm, order 4.05 (200/400 still
+  // reads 4.19, before the asymptotic range).
   EXPECT_NEAR(order_of("RK4", 800.0), 4.0, 0.1);
 }
 
 TEST(TwoBody, MeasuredOrderOfRk8IsEight) {
-  // 40 and 80 steps per orbit: errors of ~100 m and ~0.4 m, well above rounding (1e-8 m).
+  // 40 and 80 steps per orbit: errors of 5.1 cm and 0.18 mm (order 8.13), well above rounding
+  // (~1e-8 m).
   EXPECT_NEAR(order_of("RK8", 40.0), 8.0, 0.3);
 }
 
