@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <fmt/format.h>
 #include <variant>
 
@@ -320,11 +321,16 @@ class Flight {
     for (const Watch& w : watches_) watches_need_auxiliary_ = watches_need_auxiliary_ || dynamics::is_auxiliary_variable(w.variable);
   }
 
+  // The next print time, phase start + k PRNC, taken to 15 significant digits: the double nearest
+  // the decimal time an analyst expects (29.9, not 29.900000000000002), at most 1e-15 away.
   void advance_print_time() {
     ++print_count_;
-    next_print_s_ = setup_->print_interval_s > 0.0
-                        ? phase_start_s_ + static_cast<double>(print_count_) * setup_->print_interval_s
-                        : std::numeric_limits<double>::infinity();
+    if (!(setup_->print_interval_s > 0.0)) {
+      next_print_s_ = std::numeric_limits<double>::infinity();
+      return;
+    }
+    const double t = phase_start_s_ + static_cast<double>(print_count_) * setup_->print_interval_s;
+    next_print_s_ = std::stod(fmt::format("{:.15g}", t));
   }
 
   void print_row() {
