@@ -65,7 +65,7 @@ struct Watch {
   std::size_t abort = 0;             // index into the abort limits
 };
 
-std::string number_text(double v) { return fmt::format("{}", v); }
+using messages::number_text;
 
 class Flight {
  public:

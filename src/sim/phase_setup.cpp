@@ -17,7 +17,7 @@ namespace {
 
 using input::input_id;
 
-std::string number_text(double v) { return fmt::format("{}", v); }
+using messages::number_text;
 
 // The table names of array input `id` (CDT(1..8), ...), skipping unset and '' elements.
 std::vector<math::TableSpec> tables_named(const input::Deck& deck, const input::InputSet& inputs, input::InputId id) {

@@ -3,10 +3,16 @@
 // phase (the event that started it), the time and the cause. Identifiers are stable.
 
 #include <array>
+#include <string>
+
+#include <fmt/format.h>
 
 #include "openpost/core/diagnostic.hpp"
 
 namespace openpost::sim::messages {
+
+// An event number or a limit as the messages show it: the shortest text that reads back (100, 2.5).
+[[nodiscard]] inline std::string number_text(double value) { return fmt::format("{}", value); }
 
 // {0} MAXTIM, ALTMAX or ALTMIN, {1} the variable, {2} the limit (SI), {3} phase's event,
 // {4} t at the start of the step, {5} t at its end, {6} evaluations
