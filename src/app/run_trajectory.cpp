@@ -29,11 +29,9 @@ std::vector<VariableId> printed_variables(const input::Deck& deck) {
 
 // INTG<i> carries the dimension of its integrand INTGV(i) (set in event 1), times seconds.
 output::Column column_of(const input::Deck& deck, VariableId variable) {
-  const auto first = static_cast<std::size_t>(variable_id("INTG1"));
-  const auto index = static_cast<std::size_t>(variable);
-  if (index < first || index >= first + input::catalog::kMaxUserIntegrals) return output::dictionary_column(variable);
-  const std::optional<VariableId> integrand =
-      deck.phases.front().inputs.variable(input::input_id("INTGV"), index - first + 1);
+  const std::optional<std::size_t> integral = user_integral_index(variable);
+  if (!integral) return output::dictionary_column(variable);
+  const std::optional<VariableId> integrand = deck.phases.front().inputs.variable(input::input_id("INTGV"), *integral + 1);
   return output::Column{variable, integrand ? variable_info(*integrand).dimension : Dimension::dimensionless, true};
 }
 

@@ -33,11 +33,6 @@ Mat3 velocity_frame_C_AG(const Vec3& v_G) {
 
 }  // namespace
 
-AerodynamicAttitude make_aerodynamic_attitude(double alpha_rad, double beta_rad, double bank_rad) {
-  return AerodynamicAttitude{alpha_rad, beta_rad, bank_rad, vehicle::total_angle_of_attack_rad(alpha_rad, beta_rad),
-                             math::make_C_BA(math::AerodynamicAngles{bank_rad, beta_rad, alpha_rad})};
-}
-
 void evaluate_derivative(const FlightModel& model, double t, std::span<const double> x, std::span<double> dxdt,
                          VariableValues& values) {
   const Vec3 r_I = position_I(x);
@@ -150,7 +145,7 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   // User integrals (POST's additional integrals).
   const std::size_t integrals = model.integrands.size();
   for (std::size_t i = 0; i < integrals; ++i) {
-    values[user_integral(i)] = x[kFirstIntegralIndex + i];
+    values[user_integral_variable(i)] = x[kFirstIntegralIndex + i];
     dxdt[kFirstIntegralIndex + i] = values[model.integrands[i]];
   }
 }

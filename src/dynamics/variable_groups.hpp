@@ -64,14 +64,6 @@ inline constexpr std::array kAuxiliaryAngles{
     variable_id("GAMMAA"), variable_id("AZVELA"),
 };
 
-// INTG1, INTG2, ... follow one another in the dictionary.
-inline constexpr std::size_t kMaxUserIntegrals = 10;
-static_assert(static_cast<std::size_t>(variable_id("INTG10")) ==
-              static_cast<std::size_t>(variable_id("INTG1")) + kMaxUserIntegrals - 1);
-[[nodiscard]] constexpr VariableId user_integral(std::size_t i) {
-  return static_cast<VariableId>(static_cast<std::size_t>(variable_id("INTG1")) + i);
-}
-
 inline void set_components(VariableValues& values, const Triple& ids, const Vec3& v) {
   values[ids[0]] = v.x();
   values[ids[1]] = v.y();

@@ -95,6 +95,8 @@ void check_events(const std::vector<const BoundGroup*>& gendat, Diagnostics& out
   }
 }
 
+std::string phase_label(const Phase& p) { return fmt::format("$GENDAT (event {})", p.event_number); }
+
 std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units, const std::string& path,
                                Diagnostics& out) {
   std::vector<const BoundGroup*> gendat, tables;
@@ -148,8 +150,7 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
     for (InputId id : {input_id("WGTSG"), input_id("WPLD")})
       if (deck.phases[k].inputs.set_here(id))
         report(out, make_diagnostic(msg::kMassChangeNotModelled, input_spec(id).name, deck.phases[k].event_number),
-               deck.phases[k].inputs.find(id)->loc, fmt::format("$GENDAT (event {}) / {}", deck.phases[k].event_number,
-                                                                 input_spec(id).name),
+               deck.phases[k].inputs.find(id)->loc, fmt::format("{} / {}", phase_label(deck.phases[k]), input_spec(id).name),
                "WGTSG and WPLD in event 1 only");
   // The environment of the first phase, and of every later phase whose group changes it.
   for (const Phase& phase : deck.phases) {

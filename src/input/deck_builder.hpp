@@ -21,6 +21,9 @@ void check_initial_conditions(const BoundGroup& first, Diagnostics& out);
 std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& tables, const std::vector<Phase>& phases,
                                     UnitSystem units, Diagnostics& out);
 void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out);
+
+// "$GENDAT (event 2)": how diagnostics name a phase's group.
+[[nodiscard]] std::string phase_label(const Phase& p);
 void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out);
 
 // "one of the event numbers: 1, 10, 20.5", the expected text of a reference to an event.

@@ -47,8 +47,6 @@ struct TableUse {
   std::string where;  // "CDT at event 1"
 };
 
-std::string phase_label(const Phase& p) { return fmt::format("$GENDAT (event {})", p.event_number); }
-
 }  // namespace
 
 std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& groups, const std::vector<Phase>& phases,

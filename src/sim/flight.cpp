@@ -124,7 +124,6 @@ class Flight {
     if (++phase_steps_ > options_.max_steps_per_phase)
       return fail(make_diagnostic(messages::too_many_steps, number_text(active_.event_number), t_,
                                   options_.max_steps_per_phase));
-    collect_watches();
     if (watches_.empty())
       return fail(make_diagnostic(messages::no_event_left, number_text(active_.event_number), t_,
                                   number_text(schedule_->spec(schedule_->final_index()).number)));
@@ -274,13 +273,8 @@ class Flight {
     begin_phase_run();
     record_event(index);
     // User integrals over a phase start again after the event, whose row shows the phase it ends.
-    bool restarted = false;
-    for (std::size_t i = 0; i < setup_->model.integrands.size(); ++i)
-      if (active_.inputs.text(input::input_id("INTGSP"), i + 1).value_or("FLIGHT") == "PHASE") {
-        x_[dynamics::kFirstIntegralIndex + i] = 0.0;
-        restarted = true;
-      }
-    if (restarted) dynamics::evaluate_all(setup_->model, t_, x_, dxdt_, values_);
+    for (std::size_t i : setup_->integrals_restarted) x_[dynamics::kFirstIntegralIndex + i] = 0.0;
+    if (!setup_->integrals_restarted.empty()) dynamics::evaluate_all(setup_->model, t_, x_, dxdt_, values_);
     return true;
   }
 
@@ -306,8 +300,11 @@ class Flight {
     limit("MAXTIM", variable_id("TIME"), setup_->max_time_s, events::CrossingDirection::increasing);
     limit("ALTMAX", variable_id("ALTITO"), setup_->max_altitude_m, events::CrossingDirection::increasing);
     limit("ALTMIN", variable_id("ALTITO"), setup_->min_altitude_m, events::CrossingDirection::decreasing);
+    collect_watches();
   }
 
+  // What the steps of this phase watch: the schedule's events (they change only when an event
+  // occurs, which starts a phase) and the phase's abort limits.
   void collect_watches() {
     watches_.clear();
     watches_need_auxiliary_ = false;

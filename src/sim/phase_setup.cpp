@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <span>
 #include <variant>
 
 #include "openpost/atmosphere/factory.hpp"
@@ -48,23 +49,34 @@ std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, 
   return vehicle::make_aerodynamics(settings, out);
 }
 
-// The coefficient tables are evaluated before the forces: none may take a force or acceleration
-// (they are computed from the tables themselves).
-bool check_table_arguments(const vehicle::AerodynamicsModel& aero, const input::Phase& phase, Diagnostics& out) {
-  bool ok = true;
+// A variable a coefficient table reads: one of its arguments or its multiplier.
+struct TableRead {
+  const vehicle::CoefficientTable* table;
+  VariableId variable;
+};
+
+std::vector<TableRead> table_reads(const vehicle::AerodynamicsModel& aero) {
+  std::vector<TableRead> reads;
   for (const vehicle::CoefficientSum* sum : {&aero.drag_or_axial, &aero.lift_or_normal, &aero.side})
     for (const vehicle::CoefficientTable& table : sum->tables()) {
-      std::vector<VariableId> read = table.arguments;
-      if (table.multiplier_variable) read.push_back(*table.multiplier_variable);
-      for (VariableId v : read)
-        if (variable_info(v).category == "forces") {
-          Diagnostic d = make_diagnostic(messages::table_reads_forces,
-                                         std::visit([](const auto& t) { return t.name(); }, table.table),
-                                         variable_info(v).name, number_text(phase.event_number));
-          d.loc = phase.loc;
-          out.add(std::move(d));
-          ok = false;
-        }
+      for (VariableId v : table.arguments) reads.push_back({&table, v});
+      if (table.multiplier_variable) reads.push_back({&table, *table.multiplier_variable});
+    }
+  return reads;
+}
+
+// The coefficient tables are evaluated before the forces: none may take a force or acceleration
+// (they are computed from the tables themselves).
+bool check_table_arguments(std::span<const TableRead> reads, const input::Phase& phase, Diagnostics& out) {
+  bool ok = true;
+  for (const TableRead& read : reads)
+    if (variable_info(read.variable).category == "forces") {
+      Diagnostic d = make_diagnostic(messages::table_reads_forces,
+                                     std::visit([](const auto& t) { return t.name(); }, read.table->table),
+                                     variable_info(read.variable).name, number_text(phase.event_number));
+      d.loc = phase.loc;
+      out.add(std::move(d));
+      ok = false;
     }
   return ok;
 }
@@ -125,17 +137,18 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
       .max_time_s = inputs.real(input_id("MAXTIM")),
       .max_altitude_m = inputs.real(input_id("ALTMAX")),
       .min_altitude_m = inputs.real(input_id("ALTMIN")),
+      .integrals_restarted = {},
   };
-  if (!check_table_arguments(setup.model.aerodynamics, phase, out)) return std::nullopt;
-  std::vector<VariableId> read = setup.model.integrands;
-  read.push_back(setup.model.wind_argument);
-  for (const vehicle::CoefficientSum* sum :
-       {&setup.model.aerodynamics.drag_or_axial, &setup.model.aerodynamics.lift_or_normal, &setup.model.aerodynamics.side})
-    for (const vehicle::CoefficientTable& table : sum->tables()) {
-      read.insert(read.end(), table.arguments.begin(), table.arguments.end());
-      if (table.multiplier_variable) read.push_back(*table.multiplier_variable);
-    }
-  setup.model.derivative_needs_auxiliary = std::any_of(read.begin(), read.end(), dynamics::is_auxiliary_variable);
+  const std::vector<TableRead> reads = table_reads(setup.model.aerodynamics);
+  if (!check_table_arguments(reads, phase, out)) return std::nullopt;
+  dynamics::FlightModel& model = setup.model;
+  model.derivative_needs_auxiliary =
+      dynamics::is_auxiliary_variable(model.wind_argument) ||
+      std::any_of(model.integrands.begin(), model.integrands.end(), dynamics::is_auxiliary_variable) ||
+      std::any_of(reads.begin(), reads.end(), [](const TableRead& r) { return dynamics::is_auxiliary_variable(r.variable); });
+  // User integrals over a phase (INTGSP = 'PHASE') start again after each event.
+  for (std::size_t i = 0; i < model.integrands.size(); ++i)
+    if (inputs.text(input_id("INTGSP"), i + 1).value_or("FLIGHT") == "PHASE") setup.integrals_restarted.push_back(i);
   return setup;
 }
 

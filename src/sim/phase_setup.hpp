@@ -25,6 +25,7 @@ struct PhaseSetup {
   std::optional<double> max_time_s;       // MAXTIM
   std::optional<double> max_altitude_m;   // ALTMAX
   std::optional<double> min_altitude_m;   // ALTMIN
+  std::vector<std::size_t> integrals_restarted;  // user integrals set to 0 after the phase's event
 };
 
 // The setup of `phase` (its inputs after the carry-over rule) starting at `start_time_s`, for a

@@ -33,4 +33,19 @@ consteval VariableId variable_id(std::string_view name) {
   throw "unknown variable name";  // not a constant expression: compilation fails
 }
 
+// The user integrals INTG1 .. INTG<kUserIntegralCount> (INTGV), consecutive in the dictionary:
+// user_integral_variable(0) is INTG1. The index of `variable` among them, or nothing.
+inline constexpr std::size_t kUserIntegralCount = 10;
+static_assert(static_cast<std::size_t>(variable_id("INTG10")) ==
+              static_cast<std::size_t>(variable_id("INTG1")) + kUserIntegralCount - 1);
+[[nodiscard]] constexpr VariableId user_integral_variable(std::size_t i) {
+  return static_cast<VariableId>(static_cast<std::size_t>(variable_id("INTG1")) + i);
+}
+[[nodiscard]] constexpr std::optional<std::size_t> user_integral_index(VariableId variable) {
+  const std::size_t first = static_cast<std::size_t>(variable_id("INTG1"));
+  const std::size_t index = static_cast<std::size_t>(variable);
+  if (index < first || index >= first + kUserIntegralCount) return std::nullopt;
+  return index - first;
+}
+
 }  // namespace openpost

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <string_view>
 
+#include "openpost/core/variables.hpp"
 #include "openpost/input/input_spec.hpp"
 
 namespace openpost::input::catalog {
@@ -38,7 +39,7 @@ inline constexpr std::array<std::string_view, 3> kOutsidePolicies = {"ERROR", "C
 inline constexpr std::size_t kMaxAeroTables = 8;       // POST: each coefficient sums up to 8 tables (V-15)
 inline constexpr std::size_t kMaxPrintVariables = 200;
 inline constexpr std::size_t kMaxRepeatValues = 100;
-inline constexpr std::size_t kMaxUserIntegrals = 10;  // the INTG1 .. INTG10 output variables
+inline constexpr std::size_t kMaxUserIntegrals = kUserIntegralCount;  // the INTG1 .. INTG10 output variables
 inline constexpr std::size_t kMaxSearchVariables = 100;
 inline constexpr std::size_t kMaxBreakpoints = 100000;
 inline constexpr std::size_t kMaxTableValues = 10000000;
