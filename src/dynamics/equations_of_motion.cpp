@@ -1,5 +1,6 @@
 #include "openpost/dynamics/equations_of_motion.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "openpost/core/constants.hpp"
@@ -39,6 +40,8 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   const Vec3 v_I = velocity_I(x);
   const double mass_kg = x[kMassIndex];
   const Vec3 omega_I(0.0, 0.0, model.planet.rotation_rate_rad_s);
+  // The vehicle-model blocks of the state stand still unless their model moves them below.
+  std::fill(dxdt.begin() + kPropellantConsumedIndex, dxdt.begin() + kFirstIntegralIndex, 0.0);
 
   // Position over the oblate planet (Eq. IV-1): the geodetic height without its latitude.
   values[kTime] = t;

@@ -1,25 +1,22 @@
 #pragma once
 // The rows of the variable dictionary (variables.hpp): every named output variable, with POST's
 // internal Fortran symbol where the manual's List of Symbols gives one (post-symbols.csv). Names
-// the manual does not give are marked "(OpenPOST name)". Later capabilities add their rows here.
+// the manual does not give are marked "(OpenPOST name)". The environment and trajectory rows are
+// here; each vehicle model declares its own in catalog/<topic>_variables.hpp.
 
 #include <array>
 #include <string_view>
 
-#include "openpost/core/units.hpp"
+#include "openpost/core/array_concat.hpp"
+#include "openpost/core/catalog/heating_variables.hpp"
+#include "openpost/core/catalog/propulsion_variables.hpp"
+#include "openpost/core/catalog/steering_variables.hpp"
+#include "openpost/core/variable_info.hpp"
 
-namespace openpost {
+namespace openpost::catalog {
 
-struct VariableInfo {
-  std::string_view name;      // upper case, as decks write it
-  Dimension dimension;        // SI inside; the deck's unit system at the boundary
-  std::string_view category;  // groups the dictionary for people: "position", "air data", ...
-  std::string_view meaning;   // one line
-};
-
-namespace catalog {
 using D = Dimension;
-inline constexpr std::array kVariables = std::to_array<VariableInfo>({
+inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
     // time
     {"TIME", D::time, "time", "time since the start of the trajectory (event 1)"},
     {"TDURP", D::time, "time", "time since the start of the current phase"},
@@ -148,6 +145,10 @@ inline constexpr std::array kVariables = std::to_array<VariableInfo>({
     {"INTG10", D::dimensionless, "integrals", "user integral 10: the time integral of INTGV(10), in its unit times s (OpenPOST name)"},
 });
 
+// The whole dictionary: the base rows above, then each vehicle model's own (catalog/*.hpp).
+inline constexpr auto kVariables =
+    concat_arrays(kBaseVariables, kPropulsionVariables, kSteeringVariables, kHeatingVariables);
+
 // Other spellings of a name: POST's own symbol where DECK.md's binding vocabulary differs.
 struct VariableAlias {
   std::string_view alias;
@@ -157,6 +158,4 @@ inline constexpr std::array kVariableAliases = std::to_array<VariableAlias>({
     {"ATEM", "TEMP"},
     {"WPRP", "WPROP"},
 });
-}  // namespace catalog
-
-}  // namespace openpost
+}  // namespace openpost::catalog

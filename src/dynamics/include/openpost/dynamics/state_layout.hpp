@@ -1,7 +1,11 @@
 #pragma once
-// The flat state the integrators advance (STYLE.md P3): inertial position and velocity, mass,
-// then the user integrals (INTGV), in that order.
-//   x[0..2]  r_I (m)      x[3..5]  v_I (m/s)      x[6]  mass (kg)      x[7..]  INTG1, INTG2, ...
+// The flat state the integrators advance (STYLE.md P3), in this order:
+//   x[0..2]  r_I (m)              x[3..5]  v_I (m/s)            x[6]  mass (kg)
+//   x[7]     weight of propellant consumed in the phase, W_PC of Eq. V-4 (N)
+//   x[8..11] attitude quaternion e0..e3, launch to body (Eqs. III-3, V-40), for rate steering
+//   then the heating integrals (heat loads), the velocity-loss integrals (Eq. VII-28), and the
+//   user integrals INTG1, INTG2, ... (INTGV).
+// Every block is always present, so a state carries across every event whatever the phases fly.
 
 #include <cstddef>
 #include <span>
@@ -13,7 +17,13 @@ namespace openpost::dynamics {
 inline constexpr std::size_t kPositionIndex = 0;
 inline constexpr std::size_t kVelocityIndex = 3;
 inline constexpr std::size_t kMassIndex = 6;
-inline constexpr std::size_t kFirstIntegralIndex = 7;
+inline constexpr std::size_t kPropellantConsumedIndex = 7;
+inline constexpr std::size_t kQuaternionIndex = 8;
+inline constexpr std::size_t kHeatingIntegralIndex = 12;
+inline constexpr std::size_t kHeatingIntegralCount = 12;
+inline constexpr std::size_t kVelocityLossIndex = kHeatingIntegralIndex + kHeatingIntegralCount;
+inline constexpr std::size_t kVelocityLossCount = 8;
+inline constexpr std::size_t kFirstIntegralIndex = kVelocityLossIndex + kVelocityLossCount;
 
 [[nodiscard]] constexpr std::size_t state_size(std::size_t integral_count) { return kFirstIntegralIndex + integral_count; }
 

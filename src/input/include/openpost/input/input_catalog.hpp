@@ -1,21 +1,21 @@
 #pragma once
 // The rows of the deck schema: every input a deck may set, declared once (DECK.md sections 2-4).
-// Ranges are in SI. Later capabilities add their rows here.
+// Ranges are in SI. The problem, environment and output rows are here; each vehicle model declares
+// its own in catalog/<topic>_inputs.hpp, and kInputs joins them.
 
 #include <array>
-#include <numbers>
 #include <string_view>
 
+#include "openpost/core/array_concat.hpp"
 #include "openpost/core/variables.hpp"
+#include "openpost/input/catalog/catalog_common.hpp"
+#include "openpost/input/catalog/heating_inputs.hpp"
+#include "openpost/input/catalog/propulsion_inputs.hpp"
+#include "openpost/input/catalog/steering_inputs.hpp"
 #include "openpost/input/input_spec.hpp"
 
 namespace openpost::input::catalog {
 
-using D = Dimension;
-using V = ValueType;
-using S = Scope;
-using G = GroupKind;
-inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 inline constexpr std::array<std::string_view, 4> kEventTypes = {"PRIMARY", "SECONDARY", "ROVING", "REPEATING"};
 inline constexpr std::array<std::string_view, 2> kUnitSystems = {"METRIC", "ENGLISH"};
@@ -44,7 +44,7 @@ inline constexpr std::size_t kMaxSearchVariables = 100;
 inline constexpr std::size_t kMaxBreakpoints = 100000;
 inline constexpr std::size_t kMaxTableValues = 10000000;
 
-inline constexpr auto kInputs = std::to_array<InputSpec>({
+inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     // ---- $GENDAT: the event ------------------------------------------------------------------
     real_input("EVENT").at(S::event).about("event", "event number (real, increasing); the first $GENDAT is event 1 unless it says otherwise"),
     typed_input("EVTYPE", V::choice).one_of(kEventTypes).at(S::event).defaults("'PRIMARY'")
@@ -222,5 +222,8 @@ inline constexpr auto kInputs = std::to_array<InputSpec>({
     typed_input("MULT", V::real_or_variable).in(G::table).at(S::group).defaults("1.0")
         .about("table", "multiplier: a constant or a variable name"),
 });
+
+// Every input: the base rows above, then each vehicle model's own.
+inline constexpr auto kInputs = concat_arrays(kBaseInputs, kPropulsionInputs, kSteeringInputs, kHeatingInputs);
 
 }  // namespace openpost::input::catalog
