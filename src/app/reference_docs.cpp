@@ -17,6 +17,8 @@
 #include "openpost/orbit/messages.hpp"
 #include "openpost/planet/messages.hpp"
 #include "openpost/sim/messages.hpp"
+#include "openpost/sim/steering_messages.hpp"
+#include "openpost/vehicle/heating_messages.hpp"
 #include "openpost/vehicle/messages.hpp"
 
 namespace openpost::app {
@@ -162,10 +164,12 @@ std::string messages_markdown() {
   section("Atmosphere and winds", atmosphere::messages::all_messages);
   section("Integration", integrators::messages::all_messages);
   section("Aerodynamics", vehicle::messages::all_messages);
+  section("Aerodynamic heating", vehicle::heating_messages::all_messages);
   section("Conic elements and orbital initial conditions", orbit::messages::all_messages);
   section("Initial state", dynamics::messages::initial_state_messages);
   section("Events", events::messages::all_messages);
   section("Simulation", sim::messages::all_messages);
+  section("Steering", sim::messages::all_steering_messages);
   return out;
 }
 

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "openpost/core/constants.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/math/frames.hpp"
 #include "openpost/planet/geodetic.hpp"
+#include "attitude.hpp"
+#include "heating_stage.hpp"
 #include "variable_groups.hpp"
 
 namespace openpost::dynamics {
@@ -14,22 +17,41 @@ namespace {
 
 using namespace variable_groups;
 
-// [GA], Eq. III-8, from the velocity itself: x_A along v_G, y_A horizontal to its right, the
-// same matrix as make_C_AG(Az, gamma) without trigonometry. A vertical velocity takes Az = 0, a
-// zero velocity the local horizontal North (the conventions of the azimuth and flight-path
-// outputs, auxiliary.cpp).
-Mat3 velocity_frame_C_AG(const Vec3& v_G) {
-  const double horizontal = std::hypot(v_G.x(), v_G.y());
-  const double speed = std::hypot(horizontal, v_G.z());
-  const double cos_az = horizontal > 0.0 ? v_G.x() / horizontal : 1.0;
-  const double sin_az = horizontal > 0.0 ? v_G.y() / horizontal : 0.0;
-  const double cos_gamma = speed > 0.0 ? horizontal / speed : 1.0;
-  const double sin_gamma = speed > 0.0 ? -v_G.z() / speed : 0.0;
-  Mat3 C;
-  C << cos_gamma * cos_az, cos_gamma * sin_az, -sin_gamma,
-       -sin_az, cos_az, 0.0,
-       sin_gamma * cos_az, sin_gamma * sin_az, cos_gamma;
-  return C;
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+static_assert(kVelocityLosses.size() <= kVelocityLossCount);
+
+// Velocity losses (Eq. VII-28) along u, the inertial or atmosphere-relative velocity's direction
+// (the thrust's while that velocity is zero), and the margin (Eqs. VII-29, VII-30). By
+// construction VIDEAL - TVLR - DLR - GLR - ATLR is the integral of the rate of change of |V_I|
+// (inertial losses; the relative ones leave out the frame's rotation and the wind).
+void velocity_losses(const FlightModel& model, const vehicle::PropulsionOutput& thrust, const Vec3& aero_force_B_N,
+                     const Vec3& g_I, const Mat3& C_BI, std::span<const double> x, std::span<double> dxdt,
+                     VariableValues& values) {
+  const double mass_kg = x[kMassIndex];
+  const Vec3 velocity_I = model.velocity_loss_frame == VelocityLossFrame::inertial ? components(values, kVelocity)
+                                                                                   : components(values, kAirVelocity);
+  const double speed = velocity_I.norm();
+  Vec3 u_I = Vec3::Zero();
+  if (speed > 0.0)
+    u_I = velocity_I / speed;
+  else if (thrust.thrust_N > 0.0)
+    u_I = C_BI.transpose() * thrust.force_B_N.normalized();
+  const Vec3 u_B = C_BI * u_I;
+  const std::size_t k = kVelocityLossIndex;
+  if (mass_kg > 0.0) {
+    dxdt[k] = thrust.vacuum_thrust_N / mass_kg;                                 // ideal velocity
+    dxdt[k + 1] = (thrust.thrust_N - thrust.force_B_N.dot(u_B)) / mass_kg;      // thrust-vector loss
+    dxdt[k + 2] = -aero_force_B_N.dot(u_B) / mass_kg;                           // aerodynamic loss
+    dxdt[k + 4] = thrust.pressure_thrust_loss_N / mass_kg;                      // back-pressure loss
+  }
+  dxdt[k + 3] = -g_I.dot(u_I);  // gravity loss
+  for (std::size_t i = 0; i < kVelocityLosses.size(); ++i) values[kVelocityLosses[i]] = x[k + i];
+  values[kLossSum] = x[k] - x[k + 1] - x[k + 2] - x[k + 3] - x[k + 4];
+  const double weight_N = values[kWeight];
+  const double propellant_N = values[kPropellant];
+  values[kVelocityMargin] = kStandardGravity_m_s2 * values[kVacuumIsp] * std::log(weight_N / (weight_N - propellant_N));
+  values[kMarginRequired] = 0.01 * model.margin_percent * x[k];
+  values[kExcessVelocity] = values[kVelocityMargin] - values[kMarginRequired];
 }
 
 }  // namespace
@@ -86,23 +108,22 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
                                                              air.dynamic_viscosity_Pa_s
                                                        : 0.0;
 
-  // Vehicle (propulsion and staging come with the vehicle models).
+  // Mass properties (Eqs. V-3, V-4): the propellant consumed since it was loaded is integrated.
+  const double weight_N = mass_kg * kStandardGravity_m_s2;
   values[kMass] = mass_kg;
-  values[kWeight] = mass_kg * kStandardGravity_m_s2;
-  values[kPropellant] = 0.0;
-  values[kWeightRate] = 0.0;
+  values[kWeight] = weight_N;
+  values[kPropellantConsumed] = x[kPropellantConsumedIndex];
+  values[kPropellant] = model.propellant_loaded_N - x[kPropellantConsumedIndex];
+  values[kJettisoned] = model.jettisoned_at_event_N;
+  values[kImpulse] = model.impulse_at_event_m_s;
+  values[kImpulsePropellant] = model.impulse_propellant_at_event_N;
 
-  // Attitude: constant aerodynamic angles from the atmosphere-relative velocity (Eqs. III-8, III-9).
-  const AerodynamicAttitude& attitude = model.attitude;
-  values[kAlpha] = attitude.alpha_rad;
-  values[kBeta] = attitude.beta_rad;
-  values[kBank] = attitude.bank_rad;
-  values[kTotalAlpha] = attitude.total_alpha_rad;
-  const Mat3 C_BI = attitude.C_BA * velocity_frame_C_AG(v_air_G) * C_GI;
+  // Attitude from the phase's steering (Eqs. V-40 to V-65, docs/steering.md).
+  const Mat3 C_BI = evaluate_attitude(model, x, C_GI, v_air_G, values, dxdt);
 
   // Aerodynamic forces (Eqs. V-14 to V-21); thrust comes with the vehicle models.
   const vehicle::AeroForces aero =
-      vehicle::aerodynamic_forces(model.aerodynamics, values, dynamic_pressure_Pa, attitude.alpha_rad);
+      vehicle::aerodynamic_forces(model.aerodynamics, values, dynamic_pressure_Pa, values[kAlpha]);
   values[kCd] = aero.coefficients.cd;
   values[kCl] = aero.coefficients.cl;
   values[kCy] = aero.coefficients.cy;
@@ -112,14 +133,31 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   values[kLift] = aero.lift_N;
   values[kSide] = aero.side_N;
   set_components(values, kAeroForceB, aero.force_B_N);
-  values[kThrust] = 0.0;
+
+  // Aeroheating (Eqs. V-23 to V-39): the rates from the air data above, the heat loads from the state.
+  evaluate_heating(model.heating, x, dxdt, values);
+
+  // Propulsion (Eqs. V-6 to V-13) and the weight flow, dW/dt = -W_dot (Eq. V-4).
+  const vehicle::PropulsionOutput thrust =
+      model.propulsion.thrusting()
+          ? vehicle::evaluate_propulsion(model.propulsion, values, air.pressure_Pa, air.temperature_K)
+          : vehicle::PropulsionOutput{};
+  values[kThrottle] = thrust.throttle;
+  values[kThrust] = thrust.thrust_N;
+  values[kVacuumThrust] = thrust.vacuum_thrust_N;
+  set_components(values, kThrustForceB, thrust.force_B_N);
+  values[kWeightRate] = -thrust.weight_flow_N_s;
+  values[kDeliveredIsp] = thrust.weight_flow_N_s > 0.0 ? thrust.thrust_N / thrust.weight_flow_N_s : kNaN;
+  values[kVacuumIsp] = thrust.weight_flow_N_s > 0.0 ? thrust.vacuum_thrust_N / thrust.weight_flow_N_s : kNaN;
+  dxdt[kMassIndex] = -thrust.weight_flow_N_s / kStandardGravity_m_s2;
+  dxdt[kPropellantConsumedIndex] = thrust.weight_flow_N_s;
 
   // Gravity (Eqs. IV-2 to IV-4) and the sensed acceleration, Eq. V-22. A massless vehicle (no
-  // WGTSG) can only coast: the flight refuses one with aerodynamics.
+  // WGTSG) can only coast: the flight refuses one with aerodynamics or engines.
   const Vec3 g_I = planet::gravity_acceleration_I(model.gravity, r_I);
   set_components(values, kGravity, g_I);
   values[kGravityMagnitude] = g_I.norm();
-  const Vec3 sensed_B = mass_kg > 0.0 ? Vec3(aero.force_B_N / mass_kg) : Vec3::Zero();
+  const Vec3 sensed_B = mass_kg > 0.0 ? Vec3((aero.force_B_N + thrust.force_B_N) / mass_kg) : Vec3::Zero();
   const Vec3 sensed_I = C_BI.transpose() * sensed_B;  // Eq. VII-7: [IB]^-1 (A_TB + A_AB)
   set_components(values, kSensedB, sensed_B);
   set_components(values, kSensed, sensed_I);
@@ -143,7 +181,8 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   }
   set_vector(dxdt, kPositionIndex, v_I);
   set_vector(dxdt, kVelocityIndex, a_I);
-  dxdt[kMassIndex] = 0.0;
+
+  velocity_losses(model, thrust, aero.force_B_N, g_I, C_BI, x, dxdt, values);
 
   // User integrals (POST's additional integrals).
   const std::size_t integrals = model.integrands.size();

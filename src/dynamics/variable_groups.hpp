@@ -56,6 +56,22 @@ inline constexpr VariableId kMass = variable_id("MASS");
 inline constexpr VariableId kWeight = variable_id("WEIGHT");
 inline constexpr VariableId kPropellant = variable_id("WPROP");
 inline constexpr VariableId kWeightRate = variable_id("WDOT");
+inline constexpr VariableId kPropellantConsumed = variable_id("WELCON");
+inline constexpr VariableId kJettisoned = variable_id("WJETTM");
+inline constexpr VariableId kImpulse = variable_id("DVIMP");
+inline constexpr VariableId kImpulsePropellant = variable_id("WPIMP");
+inline constexpr VariableId kThrottle = variable_id("ETA");
+inline constexpr VariableId kVacuumThrust = variable_id("TVAC");
+inline constexpr Triple kThrustForceB{variable_id("FTXB"), variable_id("FTYB"), variable_id("FTZB")};
+inline constexpr VariableId kDeliveredIsp = variable_id("ISP");
+inline constexpr VariableId kVacuumIsp = variable_id("ISPV");
+// The integrals of Eq. VII-28, in their state order from kVelocityLossIndex.
+inline constexpr std::array kVelocityLosses{variable_id("VIDEAL"), variable_id("TVLR"), variable_id("DLR"),
+                                            variable_id("GLR"), variable_id("ATLR")};
+inline constexpr VariableId kLossSum = variable_id("DVLOSS");
+inline constexpr VariableId kVelocityMargin = variable_id("DVMAR");
+inline constexpr VariableId kMarginRequired = variable_id("DVREQ");
+inline constexpr VariableId kExcessVelocity = variable_id("DVEXC");
 
 // Written by evaluate_auxiliary (besides the "orbit" and "range" categories).
 inline constexpr std::array kAuxiliaryAngles{

@@ -15,6 +15,7 @@ std::optional<Scalar> default_of(const InputSpec& spec) {
   std::string_view text = spec.default_value;
   if (text.empty()) return std::nullopt;
   if (text.front() == '\'') return std::string(text.substr(1, text.size() - 2));
+  if (spec.type == ValueType::logical) return text == ".TRUE.";
   if (spec.type == ValueType::integer) {
     std::int64_t n = 0;
     std::from_chars(text.data(), text.data() + text.size(), n);
@@ -59,6 +60,8 @@ std::optional<double> InputSet::real(InputId id, std::size_t element) const { re
 std::optional<std::int64_t> InputSet::integer(InputId id, std::size_t element) const {
   return typed<std::int64_t>(id, element);
 }
+
+std::optional<bool> InputSet::logical(InputId id, std::size_t element) const { return typed<bool>(id, element); }
 
 std::optional<std::string> InputSet::text(InputId id, std::size_t element) const {
   return typed<std::string>(id, element);

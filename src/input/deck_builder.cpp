@@ -146,12 +146,7 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
 
   deck.tables = build_tables(tables, deck.phases, units, out);
   check_aerodynamics(deck.phases, out);
-  for (std::size_t k = 1; k < deck.phases.size(); ++k)
-    for (InputId id : {input_id("WGTSG"), input_id("WPLD")})
-      if (deck.phases[k].inputs.set_here(id))
-        report(out, make_diagnostic(msg::kMassChangeNotModelled, input_spec(id).name, deck.phases[k].event_number),
-               deck.phases[k].inputs.find(id)->loc, fmt::format("{} / {}", phase_label(deck.phases[k]), input_spec(id).name),
-               "WGTSG and WPLD in event 1 only");
+  check_mass_changes(deck.phases, out);
   // The environment of the first phase, and of every later phase whose group changes it.
   for (const Phase& phase : deck.phases) {
     bool changes = &phase == &deck.phases.front();

@@ -21,6 +21,7 @@ void check_initial_conditions(const BoundGroup& first, Diagnostics& out);
 std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& tables, const std::vector<Phase>& phases,
                                     UnitSystem units, Diagnostics& out);
 void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out);
+void check_mass_changes(const std::vector<Phase>& phases, Diagnostics& out);
 
 // "$GENDAT (event 2)": how diagnostics name a phase's group.
 [[nodiscard]] std::string phase_label(const Phase& p);

@@ -2,9 +2,13 @@ openpost_add_domain(sim
   SOURCES
     # one phase's models and settings from the deck (STYLE.md P2)
     phase_setup.cpp
+    propulsion_setup.cpp
+    steering_setup.cpp
+    heating_setup.cpp
+    event_vehicle.cpp
     initial_conditions.cpp
     event_specs.cpp
     # the propagation loop: phases, events, pseudo-aborts (manual Section VI)
     flight.cpp
-  DEPENDS core math integrators planet atmosphere vehicle events orbit dynamics input
+  DEPENDS core math integrators planet atmosphere vehicle guidance events orbit dynamics input
   LIBS fmt::fmt)

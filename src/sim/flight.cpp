@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <variant>
 
+#include "event_vehicle.hpp"
 #include "event_specs.hpp"
 #include "initial_conditions.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
@@ -65,6 +66,7 @@ struct Watch {
   std::size_t abort = 0;             // index into the abort limits
 };
 
+using messages::first_error_text;
 using messages::number_text;
 
 class Flight {
@@ -105,9 +107,14 @@ class Flight {
     }
     initial_position_E_m_ = dynamics::position_I(x_);  // E and I coincide at t = 0
     setup_->model.initial_position_E_m = initial_position_E_m_;
-    if (!(x_[dynamics::kMassIndex] > 0.0) && setup_->model.aerodynamics.form != vehicle::AeroForm::none)
+    if (const std::optional<Diagnostic> problem = start_steering(deck_, setup_->steering_start, setup_->model,
+                                                                 active_.event_number, initial_position_E_m_, nullptr,
+                                                                 0.0, x_))
+      return fail(make_diagnostic(messages::phase_not_built, number_text(active_.event_number), 0.0, problem->message));
+    if (!(x_[dynamics::kMassIndex] > 0.0) &&
+        (setup_->model.aerodynamics.form != vehicle::AeroForm::none || setup_->model.propulsion.thrusting()))
       return fail(make_diagnostic(messages::initial_state,
-                                  "the vehicle has aerodynamics but no mass: give WGTSG (its weight) in event 1"));
+                                  "the vehicle has aerodynamics or engines but no mass: give WGTSG (its weight) in event 1"));
     t_ = 0.0;
     schedule_.emplace(event_specs(deck_), deck_.phases.front().inputs.real(input::input_id("FESN")).value_or(0.0));
     begin_phase_run();
@@ -268,6 +275,17 @@ class Flight {
     std::optional<PhaseSetup> setup = build_phase(deck_, next, t_, initial_position_E_m_, problems);
     if (!setup)
       return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, first_error_text(problems)));
+    const MassChange mass = apply_event_mass(deck_, group, next.inputs, active_.inputs, values_, result_.events, x_);
+    setup->model.jettisoned_at_event_N = mass.jettisoned_N;
+    // The steering carries the attitude at the event (the values of the phase it ends).
+    if (const std::optional<Diagnostic> problem = start_steering(deck_, setup->steering_start, setup->model,
+                                                                 group.event_number, initial_position_E_m_, &values_,
+                                                                 t_, x_))
+      return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, problem->message));
+    // The impulse is along the new phase's thrust direction.
+    const ImpulseChange impulse = apply_event_impulse(group, setup->model, t_, x_);
+    setup->model.impulse_at_event_m_s = impulse.delta_v_m_s;
+    setup->model.impulse_propellant_at_event_N = impulse.propellant_N;
     active_ = std::move(next);
     setup_ = std::move(*setup);
     begin_phase_run();
@@ -358,12 +376,6 @@ class Flight {
     result_.reason = d.message;
     result_.failure = std::move(d);
     return false;
-  }
-
-  static std::string first_error_text(const Diagnostics& problems) {
-    for (const Diagnostic& d : problems.items())
-      if (d.severity == Severity::error) return format_diagnostic(d);
-    return "unknown problem";
   }
 
   const input::Deck& deck_;

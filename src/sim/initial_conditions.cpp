@@ -95,6 +95,7 @@ std::vector<double> initial_state(const input::InputSet& in, const PhaseSetup& s
   dynamics::set_vector(x, dynamics::kVelocityIndex, v_I);
   const double weight_N = in.real(input_id("WGTSG")).value_or(0.0) + in.real(input_id("WPLD")).value_or(0.0);
   x[dynamics::kMassIndex] = weight_N / kStandardGravity_m_s2;
+  x[dynamics::kPropellantConsumedIndex] = in.real(input_id("WPC0")).value_or(0.0);
   x[dynamics::kQuaternionIndex] = 1.0;  // the identity until a steering law sets the attitude
   return x;
 }

@@ -12,6 +12,8 @@
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/planet/gravity_field.hpp"
 #include "openpost/sim/messages.hpp"
+#include "heating_setup.hpp"
+#include "propulsion_setup.hpp"
 
 namespace openpost::sim {
 namespace {
@@ -49,15 +51,22 @@ std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, 
   return vehicle::make_aerodynamics(settings, out);
 }
 
-// A variable a coefficient table reads: one of its arguments or its multiplier.
+// A variable an aerodynamic or engine table reads: one of its arguments or its multiplier.
 struct TableRead {
   const vehicle::CoefficientTable* table;
   VariableId variable;
 };
 
-std::vector<TableRead> table_reads(const vehicle::AerodynamicsModel& aero) {
+std::vector<TableRead> table_reads(const dynamics::FlightModel& model) {
   std::vector<TableRead> reads;
-  for (const vehicle::CoefficientSum* sum : {&aero.drag_or_axial, &aero.lift_or_normal, &aero.side})
+  const vehicle::AerodynamicsModel& aero = model.aerodynamics;
+  std::vector<const vehicle::CoefficientSum*> sums{&aero.drag_or_axial, &aero.lift_or_normal, &aero.side,
+                                                   &model.propulsion.throttle_table};
+  for (const vehicle::Engine& engine : model.propulsion.engines) {
+    sums.push_back(&engine.vacuum_thrust_table);
+    sums.push_back(&engine.flow_rate_table);
+  }
+  for (const vehicle::CoefficientSum* sum : sums)
     for (const vehicle::CoefficientTable& table : sum->tables()) {
       for (VariableId v : table.arguments) reads.push_back({&table, v});
       if (table.multiplier_variable) reads.push_back({&table, *table.multiplier_variable});
@@ -65,8 +74,8 @@ std::vector<TableRead> table_reads(const vehicle::AerodynamicsModel& aero) {
   return reads;
 }
 
-// The coefficient tables are evaluated before the forces: none may take a force or acceleration
-// (they are computed from the tables themselves).
+// The coefficient and engine tables are evaluated before the forces: none may take a force or
+// acceleration (they are computed from the tables themselves).
 bool check_table_arguments(std::span<const TableRead> reads, const input::Phase& phase, Diagnostics& out) {
   bool ok = true;
   for (const TableRead& read : reads)
@@ -104,13 +113,15 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
   const std::size_t errors_before = out.error_count();
   const std::optional<input::EnvironmentSettings> environment = input::environment_settings(deck, phase, out);
   std::optional<vehicle::AerodynamicsModel> aero = aerodynamics(deck, inputs, out);
+  std::optional<vehicle::PropulsionModel> engines = propulsion(deck, inputs, out);
+  std::optional<vehicle::HeatingModel> heat = heating(deck, inputs, out);
   std::optional<atmosphere::Wind> wind;
   std::unique_ptr<atmosphere::Atmosphere> air;
   if (environment) {
     wind = atmosphere::make_wind(environment->wind, out);
     air = atmosphere::make_atmosphere(environment->atmosphere, out);
   }
-  if (!environment || !aero || !wind || !air || out.error_count() > errors_before) return std::nullopt;
+  if (!environment || !aero || !engines || !heat || !wind || !air || out.error_count() > errors_before) return std::nullopt;
 
   PhaseSetup setup{
       .model = dynamics::FlightModel{
@@ -121,9 +132,15 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
           .wind = *wind,
           .wind_argument = find_variable(wind->argument_name()).value_or(variable_id("ALTITO")),
           .aerodynamics = std::move(*aero),
-          .attitude = dynamics::make_aerodynamic_attitude(inputs.real(input_id("ALPHA")).value_or(0.0),
-                                                          inputs.real(input_id("BETA")).value_or(0.0),
-                                                          inputs.real(input_id("BNKANG")).value_or(0.0)),
+          .heating = std::move(*heat),
+          .steering = {},  // steering_setup.hpp
+          .C_LI = Mat3::Identity(),
+          .propulsion = std::move(*engines),
+          .propellant_loaded_N = inputs.real(input_id("WPROPI")).value_or(0.0),
+          .velocity_loss_frame = inputs.text(input_id("VLOSS")).value_or("INERTIAL") == "RELATIVE"
+                                     ? dynamics::VelocityLossFrame::relative
+                                     : dynamics::VelocityLossFrame::inertial,
+          .margin_percent = inputs.real(input_id("DVMPCT")).value_or(0.0),
           .hold_down = hold_down(inputs),
           .integrands = variables_of(inputs, input_id("INTGV")),
           .derivative_needs_auxiliary = false,
@@ -138,14 +155,19 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
       .max_altitude_m = inputs.real(input_id("ALTMAX")),
       .min_altitude_m = inputs.real(input_id("ALTMIN")),
       .integrals_restarted = {},
+      .steering_start = {},
   };
-  const std::vector<TableRead> reads = table_reads(setup.model.aerodynamics);
+  const std::vector<TableRead> reads = table_reads(setup.model);
   if (!check_table_arguments(reads, phase, out)) return std::nullopt;
   dynamics::FlightModel& model = setup.model;
   model.derivative_needs_auxiliary =
       dynamics::is_auxiliary_variable(model.wind_argument) ||
       std::any_of(model.integrands.begin(), model.integrands.end(), dynamics::is_auxiliary_variable) ||
+      std::ranges::any_of(model.heating.table_reads(), dynamics::is_auxiliary_variable) ||
       std::any_of(reads.begin(), reads.end(), [](const TableRead& r) { return dynamics::is_auxiliary_variable(r.variable); });
+  const std::optional<SteeringStart> steering = build_steering(deck, phase, model, out);
+  if (!steering) return std::nullopt;
+  setup.steering_start = *steering;
   // User integrals over a phase (INTGSP = 'PHASE') start again after each event.
   for (std::size_t i = 0; i < model.integrands.size(); ++i)
     if (inputs.text(input_id("INTGSP"), i + 1).value_or("FLIGHT") == "PHASE") setup.integrals_restarted.push_back(i);

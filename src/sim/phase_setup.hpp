@@ -11,6 +11,7 @@
 #include "openpost/core/variables.hpp"
 #include "openpost/dynamics/flight_model.hpp"
 #include "openpost/input/deck.hpp"
+#include "steering_setup.hpp"
 
 namespace openpost::sim {
 
@@ -26,6 +27,7 @@ struct PhaseSetup {
   std::optional<double> max_altitude_m;   // ALTMAX
   std::optional<double> min_altitude_m;   // ALTMIN
   std::vector<std::size_t> integrals_restarted;  // user integrals set to 0 after the phase's event
+  SteeringStart steering_start;  // what the steering takes from the state at the event
 };
 
 // The setup of `phase` (its inputs after the carry-over rule) starting at `start_time_s`, for a

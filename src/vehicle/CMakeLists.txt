@@ -3,4 +3,9 @@ openpost_add_domain(vehicle
     # aerodynamic coefficients and forces (manual Eqs. V-14 to V-21)
     coefficient_sum.cpp
     aerodynamics.cpp
+    # rocket and jet engines (manual Eqs. V-6 to V-13)
+    propulsion.cpp
+    # aerodynamic heating (manual Eqs. V-23 to V-39)
+    heating_correlations.cpp
+    heating.cpp
   DEPENDS core math)

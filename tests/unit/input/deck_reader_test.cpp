@@ -239,18 +239,20 @@ TEST(DeckReader, RepeatedAssignmentIsAWarningAndTheLaterValueWins) {
   EXPECT_EQ(*deck->phases[0].inputs.real(input_id("ALTITO")), 7.0);
 }
 
-TEST(DeckReader, AMassChangeAtALaterEventIsAWarning) {
-  // The mass stays event 1's until staging arrives: a later WGTSG is not silently ignored.
+TEST(DeckReader, JettisonGivenTwiceOrAtAnEventNotEarlierIsAnError) {
+  // A later WGTSG starts a new stage (Eq. V-1) and is accepted; the jettison inputs must agree.
   const std::string text =
-      "$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, VELR = 0.0, WGTSG = 100.0, FESN = 2 $END\n"
-      "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0, WGTSG = 50.0 $END\n";
+      "$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, VELR = 0.0, WGTSG = 100.0, FESN = 3 $END\n"
+      "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0, WGTSG = 50.0, WJETT = 1.0, MFRACT = 'LAMBDA' $END\n"
+      "$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 2.0, JETPRP = 'EVENT', JETPEV = 3 $END\n"
+      "$TABLE NAME = 'LAMBDA', ARGS = 'TIME', X = 0.0, 1.0, F = 0.9, 0.9 $END\n";
   Diagnostics d;
-  const std::optional<Deck> deck = read_deck_text(text, "stage.deck", d);
-  ASSERT_TRUE(deck.has_value());
-  ASSERT_EQ(d.items().size(), 1u);
-  EXPECT_EQ(d.items()[0].id, "MASS_CHANGE_NOT_MODELLED");
-  EXPECT_EQ(d.items()[0].severity, Severity::warning);
+  EXPECT_FALSE(read_deck_text(text, "stage.deck", d).has_value());
+  ASSERT_EQ(d.items().size(), 2u);
+  EXPECT_EQ(d.items()[0].id, "JETTISON_GIVEN_TWICE");
   EXPECT_EQ(d.items()[0].loc.line, 2u);
+  EXPECT_EQ(d.items()[1].id, "JETTISON_EVENT_INVALID");
+  EXPECT_EQ(d.items()[1].loc.line, 3u);
 }
 
 TEST(DeckReader, MissingFileIsReported) {

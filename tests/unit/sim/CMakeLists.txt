@@ -5,5 +5,11 @@ openpost_add_unit_tests(sim
   events_test.cpp
   # initial conditions, carry-over, hold-down, user integrals
   phases_test.cpp
+  # mass properties, staging, propulsion, velocity losses
+  propulsion_test.cpp
+  # steering laws flown: angular, separate channels, carried terms, rate steering (docs/steering.md)
+  steering_test.cpp
+  # aeroheating flown: heat rate, heat load against a quadrature, carry-over, English units
+  heating_test.cpp
 )
 target_link_libraries(openpost_sim_tests PRIVATE fmt::fmt)

@@ -98,8 +98,6 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
     {"MASS", D::mass, "vehicle", "vehicle mass"},
     {"WPROP", D::force, "vehicle", "weight of propellant remaining (POST's WPRP)"},
     {"WDOT", D::force_rate, "vehicle", "time rate of change of vehicle weight"},
-    {"HEATRT", D::heat_flux, "vehicle", "laminar (stagnation-point) heat rate"},
-    {"TLHEAT", D::heat_load, "vehicle", "total heat load, the integral of HEATRT"},
     // orbit
     {"SEMJAX", D::length, "orbit", "semimajor axis of the osculating conic"},
     {"ECCEN", D::dimensionless, "orbit", "eccentricity"},

@@ -1,7 +1,7 @@
 #pragma once
 // Everything the equations of motion of one phase need, built once when the phase starts
 // (STYLE.md P2, P3): the planet, its gravity field, atmosphere and winds, the vehicle's
-// aerodynamics and attitude, the launch hold-down option and the user integrands. The phase's
+// aerodynamics and steering, the launch hold-down option and the user integrands. The phase's
 // models are immutable while it is flown, so the derivative is a pure function of (t, x).
 
 #include <memory>
@@ -12,29 +12,27 @@
 #include "openpost/atmosphere/wind.hpp"
 #include "openpost/core/linear_algebra.hpp"
 #include "openpost/core/variables.hpp"
+#include "openpost/guidance/steering.hpp"
 #include "openpost/planet/gravity_field.hpp"
 #include "openpost/planet/planet_constants.hpp"
 #include "openpost/planet/spheroid.hpp"
 #include "openpost/vehicle/aerodynamics.hpp"
+#include "openpost/vehicle/heating.hpp"
+#include "openpost/vehicle/propulsion.hpp"
 
 namespace openpost::dynamics {
-
-// Attitude while no steering law is flown: constant aerodynamic angles (ALPHA, BETA, BNKANG), and
-// the body axes they put relative to the atmosphere-relative velocity system, [AB] of Eq. III-9.
-struct AerodynamicAttitude {
-  double alpha_rad = 0.0;
-  double beta_rad = 0.0;
-  double bank_rad = 0.0;
-  double total_alpha_rad = 0.0;  // Eq. V-20
-  Mat3 C_BA = Mat3::Identity();
-};
-[[nodiscard]] AerodynamicAttitude make_aerodynamic_attitude(double alpha_rad, double beta_rad, double bank_rad);
 
 // Launch hold-down (HOLDDN), manual "Launch Options".
 enum class HoldDown {
   none,
   vertical,    // Eq. VI-36: the vehicle stays on the pad and turns with the planet
   horizontal,  // Eqs. VI-37, VI-38: it accelerates along the local horizontal, keeping its radius
+};
+
+// The velocity the losses of Eq. VII-28 are taken along (VLOSS).
+enum class VelocityLossFrame {
+  inertial,  // u = V_I / |V_I|: orbital problems
+  relative,  // u = V_A / |V_A|: atmospheric flight
 };
 
 struct FlightModel {
@@ -45,7 +43,17 @@ struct FlightModel {
   atmosphere::Wind wind;
   VariableId wind_argument{};  // the variable the wind tables take (ALTITO unless they name one)
   vehicle::AerodynamicsModel aerodynamics;
-  AerodynamicAttitude attitude;
+  vehicle::HeatingModel heating;  // aeroheating (Eqs. V-23 to V-39); HEATOP = NONE by default
+  guidance::Steering steering;  // the attitude (Eqs. V-40 to V-65): constant ALPHA BETA BNKANG by default
+  Mat3 C_LI = Mat3::Identity();  // inertial to launch frame, [IL] (Eq. III-2), fixed at event 1
+  vehicle::PropulsionModel propulsion;  // the engines on in the phase
+  double propellant_loaded_N = 0.0;     // W_P (WPROPI): WPROP = W_P - W_PC, Eq. V-3
+  VelocityLossFrame velocity_loss_frame = VelocityLossFrame::inertial;
+  double margin_percent = 0.0;          // DVMPCT: the velocity margin required, % of VIDEAL
+  // What the event that started the phase did to the vehicle (WJETTM, DVIMP, WPIMP).
+  double jettisoned_at_event_N = 0.0;
+  double impulse_at_event_m_s = 0.0;
+  double impulse_propellant_at_event_N = 0.0;
   HoldDown hold_down = HoldDown::none;
   std::vector<VariableId> integrands;  // INTGV(i): x[kFirstIntegralIndex + i]' = value of it
   // An integrand, a table argument or multiplier, or the wind's argument is an auxiliary output

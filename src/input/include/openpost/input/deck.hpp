@@ -45,6 +45,7 @@ class InputSet {
   // (in METRIC units), or nullopt.
   [[nodiscard]] std::optional<double> real(InputId id, std::size_t element = 1) const;
   [[nodiscard]] std::optional<std::int64_t> integer(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] std::optional<bool> logical(InputId id, std::size_t element = 1) const;
   [[nodiscard]] std::optional<std::string> text(InputId id, std::size_t element = 1) const;  // choice, names, text
   [[nodiscard]] std::optional<VariableId> variable(InputId id, std::size_t element = 1) const;
   [[nodiscard]] const Scalar* element(InputId id, std::size_t element) const;

@@ -61,10 +61,17 @@ inline constexpr MessageSpec kTableRequired{"TABLE_INPUT_MISSING", S::error, "th
 inline constexpr MessageSpec kTableDimensionConflict{"TABLE_DIMENSION_CONFLICT", S::error,
                                                      "$TABLE '{}' gives a {} for {} but a {} for {}"};
 inline constexpr MessageSpec kAeroTablesMissing{"AERO_TABLES_MISSING", S::error, "AERO = '{}' needs the coefficient tables {}"};
-inline constexpr MessageSpec kMassChangeNotModelled{
-    "MASS_CHANGE_NOT_MODELLED", S::warning,
-    "{} set at event {}: this version keeps the mass of event 1 (WGTSG + WPLD) for the whole flight; "
-    "staging and jettison come with the vehicle models"};
+inline constexpr MessageSpec kJettisonTwice{"JETTISON_GIVEN_TWICE", S::error,
+                                           "the jettison weight is given twice at this event"};
+inline constexpr MessageSpec kJettisonEventMissing{"JETTISON_EVENT_MISSING", S::error,
+                                                   "JETPRP = 'EVENT' needs the event whose propellant is jettisoned"};
+inline constexpr MessageSpec kImpulseGivenTwice{"IMPULSE_GIVEN_TWICE", S::error,
+                                                "the impulse is given twice at this event"};
+inline constexpr MessageSpec kImpulseIspMissing{"IMPULSE_ISP_MISSING", S::error,
+                                                "an impulse ({}) needs its specific impulse ISPDV"};
+inline constexpr MessageSpec kJettisonEventInvalid{
+    "JETTISON_EVENT_INVALID", S::error,
+    "JETPEV = {} at event {}: it must name an earlier event, with JETPRP = 'EVENT'"};
 inline constexpr MessageSpec kAeroReferenceAreaMissing{"AERO_REFERENCE_AREA_MISSING", S::error,
                                                        "AERO = '{}' needs a reference area SREF > 0 (it is {})"};
 // ---- environment
@@ -92,7 +99,8 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
     kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
     kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
-    kAeroReferenceAreaMissing, kMassChangeNotModelled,
+    kAeroReferenceAreaMissing, kJettisonTwice, kJettisonEventMissing, kJettisonEventInvalid,
+    kImpulseGivenTwice, kImpulseIspMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent,
 });

@@ -14,6 +14,13 @@ namespace openpost::sim::messages {
 // An event number or a limit as the messages show it: the shortest text that reads back (100, 2.5).
 [[nodiscard]] inline std::string number_text(double value) { return fmt::format("{}", value); }
 
+// The text of the first error among `problems`, for a message that quotes its cause.
+[[nodiscard]] inline std::string first_error_text(const Diagnostics& problems) {
+  for (const Diagnostic& d : problems.items())
+    if (d.severity == Severity::error) return format_diagnostic(d);
+  return "unknown problem";
+}
+
 // {0} MAXTIM, ALTMAX or ALTMIN, {1} the variable, {2} the limit (SI), {3} phase's event,
 // {4} t at the start of the step, {5} t at its end, {6} evaluations
 inline constexpr MessageSpec abort_not_located{
@@ -50,12 +57,18 @@ inline constexpr MessageSpec too_many_steps{
 // {0} table, {1} its argument or multiplier, {2} phase's event
 inline constexpr MessageSpec table_reads_forces{
     "SIM_TABLE_READS_FORCES", Severity::error,
-    "aerodynamic table '{0}' takes {1}, which is computed from the aerodynamic coefficients "
-    "themselves (phase of event {2}): a coefficient table may take any variable but the forces "
-    "and accelerations"};
+    "table '{0}' takes {1}, which is computed from the aerodynamic and engine tables themselves "
+    "(phase of event {2}): an aerodynamic, engine or throttle table may take any variable but the "
+    "forces and accelerations"};
+
+// {0} the event, {1} t (s), {2} what is wrong
+inline constexpr MessageSpec mass_change_invalid{
+    "SIM_MASS_CHANGE_INVALID", Severity::error,
+    "the mass change or impulse at event {0} (t = {1} s) is impossible: {2}"};
 
 inline constexpr std::array all_messages{
     abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps, table_reads_forces,
+    mass_change_invalid,
 };
 
 }  // namespace openpost::sim::messages

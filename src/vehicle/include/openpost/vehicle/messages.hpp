@@ -31,9 +31,23 @@ inline constexpr MessageSpec aero_table_multiplier_unknown{
 inline constexpr MessageSpec aero_setting_invalid{
     "AERO_SETTING_INVALID", Severity::error, "AERO = '{0}': {1} = {2} is invalid; it must be {3}"};
 
+// {0} engine number, {1} engine kind, {2} what is missing
+inline constexpr MessageSpec engine_data_missing{
+    "PROPULSION_ENGINE_DATA_MISSING", Severity::error, "engine {0} ({1}) is on but has no {2}"};
+
+// {0} engine number, {1} the constant input, {2} the table input
+inline constexpr MessageSpec engine_data_conflict{
+    "PROPULSION_ENGINE_DATA_CONFLICT", Severity::error,
+    "engine {0} has both {1} and {2}: give the constant or the table, not both"};
+
+// {0} engine number, {1} input, {2} value, {3} what is required
+inline constexpr MessageSpec engine_setting_invalid{
+    "PROPULSION_SETTING_INVALID", Severity::error, "engine {0}: {1} = {2} is invalid; it must be {3}"};
+
 inline constexpr std::array all_messages{
     aero_too_many_tables,          aero_table_arguments_missing, aero_table_argument_unknown,
-    aero_table_multiplier_unknown, aero_setting_invalid,
+    aero_table_multiplier_unknown, aero_setting_invalid,         engine_data_missing,
+    engine_data_conflict,          engine_setting_invalid,
 };
 
 }  // namespace openpost::vehicle::messages

@@ -7,6 +7,21 @@
 
 namespace openpost::catalog {
 
-inline constexpr std::array<VariableInfo, 0> kSteeringVariables{};
+// Every one is computed by each evaluation of the equations of motion, whatever the steering
+// (docs/steering.md): the Euler angles from the actual body axes (Eqs. VII-9, VII-10).
+inline constexpr std::array kSteeringVariables = std::to_array<VariableInfo>({
+    {"ROLI", Dimension::angle, "attitude", "inertial roll Euler angle, from the launch frame L (Eq. III-5)"},
+    {"YAWI", Dimension::angle, "attitude", "inertial yaw Euler angle, from the launch frame L (Eq. III-5)"},
+    {"PITI", Dimension::angle, "attitude", "inertial pitch Euler angle, from the launch frame L (Eq. III-5)"},
+    {"YAWR", Dimension::angle, "attitude", "relative yaw Euler angle, from the geographic frame G (Eq. III-7)"},
+    {"PITR", Dimension::angle, "attitude", "relative pitch Euler angle, from the geographic frame G (Eq. III-7)"},
+    {"ROLR", Dimension::angle, "attitude", "relative roll Euler angle, from the geographic frame G (Eq. III-7)"},
+    {"ROLBD", Dimension::angular_rate, "attitude",
+     "inertial body rate about the body x (roll) axis: the commanded rate under rate steering, 0 under angular steering"},
+    {"PITBD", Dimension::angular_rate, "attitude",
+     "inertial body rate about the body y (pitch) axis: the commanded rate under rate steering, 0 under angular steering"},
+    {"YAWBD", Dimension::angular_rate, "attitude",
+     "inertial body rate about the body z (yaw) axis: the commanded rate under rate steering, 0 under angular steering"},
+});
 
 }  // namespace openpost::catalog

@@ -1,0 +1,56 @@
+#pragma once
+// The steering model of a phase (manual "Steering Model", Eqs. V-40 to V-65): what sets the
+// vehicle's attitude.
+//   Angular steering: one of three angle triplets, each angle by its own law (separate channel
+//     steering; the triplets are not mixed): the aerodynamic angles (alpha, beta, bank; Eq.
+//     III-9), the inertial Euler angles from the launch frame L (roll, yaw, pitch; Eq. III-5) or
+//     the relative Euler angles from the geographic frame G (yaw, pitch, roll; Eq. III-7).
+//   Rate steering: body rates from polynomials drive the launch-to-body quaternion (Eq. V-40),
+//     which the equations of motion integrate (state_layout.hpp).
+
+#include <array>
+#include <variant>
+
+#include "openpost/core/linear_algebra.hpp"
+#include "openpost/core/variable_values.hpp"
+#include "openpost/guidance/channel_law.hpp"
+
+namespace openpost::guidance {
+
+enum class AngleSet { aerodynamic, inertial_euler, relative_euler };
+
+// The channels in the order of each set's name: aerodynamic (alpha, beta, bank), inertial Euler
+// (roll, yaw, pitch), relative Euler (yaw, pitch, roll).
+struct AngularSteering {
+  AngleSet set = AngleSet::aerodynamic;
+  std::array<ChannelLaw, 3> channels;
+};
+
+// Rate steering, option 1 of the manual's nine: the body rates (omega_x, omega_y, omega_z) of the
+// body relative to the inertial frame, in body axes, each a cubic polynomial (Eq. V-45; rad/s
+// per unit of the argument^i).
+struct RateSteering {
+  std::array<PolynomialLaw, 3> body_rates;
+};
+
+using Steering = std::variant<AngularSteering, RateSteering>;
+
+// The frames an attitude is measured from, at the current state.
+struct ReferenceFrames {
+  Mat3 C_LI;  // inertial to launch, [IL] (Eq. III-2), fixed at event 1
+  Mat3 C_GI;  // inertial to geographic, [IG] (Eq. III-6)
+  Mat3 C_AG;  // geographic to atmosphere-relative velocity system, [GA] (Eq. III-8)
+};
+
+// The three commanded angles of angular steering at `values` (rad), in channel order.
+[[nodiscard]] std::array<double, 3> commanded_angles(const AngularSteering& steering, const VariableValues& values);
+
+// The body axes those angles put relative to the inertial frame, C_BI = [IB]:
+// [AB][GA][IG] (Eqs. III-9, III-8, III-6), [LB][IL] (Eqs. III-5, III-2) or [GB][IG] (Eqs. III-7,
+// III-6).
+[[nodiscard]] Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames);
+
+// The commanded body rates of rate steering at `values` (rad/s, body axes).
+[[nodiscard]] Vec3 commanded_body_rates(const RateSteering& steering, const VariableValues& values);
+
+}  // namespace openpost::guidance

@@ -1,0 +1,422 @@
+#include "steering_setup.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <variant>
+
+#include "openpost/dynamics/equations_of_motion.hpp"
+#include "openpost/dynamics/state_layout.hpp"
+#include "openpost/input/schema.hpp"
+#include "openpost/math/frames.hpp"
+#include "openpost/math/quaternion.hpp"
+#include "openpost/planet/geodetic.hpp"
+#include "openpost/sim/messages.hpp"
+#include "openpost/sim/steering_messages.hpp"
+
+namespace openpost::sim {
+namespace {
+
+using guidance::AngleSet;
+using guidance::ChannelLaw;
+using input::InputId;
+using messages::number_text;
+
+// The inputs of one steering channel (steering_inputs.hpp), by the channel's prefix.
+struct Channel {
+  std::string prefix;  // ALP, BET, BNK, ROL, YAW, PIT
+  std::string label;   // for messages
+  std::optional<InputId> constant;  // ALPHA, BETA, BNKANG: the aerodynamic channels' c0 too
+
+  [[nodiscard]] InputId id(std::string_view suffix) const {
+    return *input::find_input(input::GroupKind::gendat, prefix + std::string(suffix));
+  }
+};
+
+const std::array<Channel, 6>& channels() {
+  static const std::array<Channel, 6> all{
+      Channel{"ALP", "angle of attack", input::input_id("ALPHA")},
+      Channel{"BET", "sideslip angle", input::input_id("BETA")},
+      Channel{"BNK", "bank angle", input::input_id("BNKANG")},
+      Channel{"ROL", "roll angle", std::nullopt},
+      Channel{"YAW", "yaw angle", std::nullopt},
+      Channel{"PIT", "pitch angle", std::nullopt},
+  };
+  return all;
+}
+
+// The channels of a set, in its order (steering.hpp): indices into channels().
+std::array<std::size_t, 3> set_channels(AngleSet set) {
+  switch (set) {
+    case AngleSet::aerodynamic: return {0, 1, 2};
+    case AngleSet::inertial_euler: return {3, 4, 5};
+    case AngleSet::relative_euler: return {4, 5, 3};
+  }
+  return {0, 1, 2};
+}
+
+// The output variables of each set's angles, in its order.
+std::array<VariableId, 3> set_angle_variables(AngleSet set) {
+  switch (set) {
+    case AngleSet::aerodynamic: return {variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
+    case AngleSet::inertial_euler: return {variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
+    case AngleSet::relative_euler: return {variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
+  }
+  return {};
+}
+
+// Variables computed before the attitude in the equations of motion, or auxiliary outputs of the
+// state (docs/simulation.md section 1): what a steering law may take.
+bool computed_before_attitude(VariableId v) {
+  const VariableInfo& info = variable_info(v);
+  for (std::string_view category : {"time", "position", "velocity", "air data", "orbit", "range", "integrals"})
+    if (info.category == category) return true;
+  return v == variable_id("MASS") || v == variable_id("WEIGHT") || v == variable_id("WPROP");
+}
+
+// The SI value of one deck unit of `v`'s dimension (the coefficients' argument unit).
+double deck_unit_si(const input::Deck& deck, VariableId v) {
+  return to_si(1.0, variable_info(v).dimension, deck.units);
+}
+
+std::vector<VariableId> variables_read(const guidance::Steering& steering) {
+  std::vector<VariableId> reads;
+  if (const auto* angular = std::get_if<guidance::AngularSteering>(&steering))
+    for (const ChannelLaw& law : angular->channels) {
+      const std::vector<VariableId> more = guidance::variables_read(law);
+      reads.insert(reads.end(), more.begin(), more.end());
+    }
+  else
+    for (const guidance::PolynomialLaw& rate : std::get<guidance::RateSteering>(steering).body_rates)
+      reads.push_back(rate.argument);
+  return reads;
+}
+
+class SteeringBuilder {
+ public:
+  SteeringBuilder(const input::Deck& deck, const input::Phase& phase, Diagnostics& out)
+      : deck_(deck), phase_(phase), inputs_(phase.inputs), out_(out) {}
+
+  std::optional<SteeringStart> build(dynamics::FlightModel& model) {
+    const std::string option = inputs_.text(input::input_id("STEER")).value_or("AERO");
+    SteeringStart start;
+    if (option == "RATES") {
+      model.steering = rate_steering(start);
+      for (const Channel& c : channels()) unused_channel(c, "STEER = 'RATES' steers by body rates");
+    } else {
+      const AngleSet set = option == "INERTIAL" ? AngleSet::inertial_euler
+                           : option == "RELATIVE" ? AngleSet::relative_euler
+                                                  : AngleSet::aerodynamic;
+      guidance::AngularSteering steering{.set = set, .channels = {}};
+      const std::array<std::size_t, 3> used = set_channels(set);
+      for (std::size_t k = 0; k < 3; ++k) steering.channels[k] = channel_law(channels()[used[k]], start.carried[k]);
+      for (std::size_t c = 0; c < channels().size(); ++c)
+        if (std::find(used.begin(), used.end(), c) == used.end())
+          unused_channel(channels()[c], fmt::format("STEER = '{}' does not steer the {}", option, channels()[c].label));
+      for (const char* rate : {"WXPC", "WYPC", "WZPC", "WXPCV", "WYPCV", "WZPCV"})
+        unused_if_set(*input::find_input(input::GroupKind::gendat, rate), "only rate steering (STEER = 'RATES') uses it");
+      model.steering = std::move(steering);
+    }
+    const std::vector<VariableId> reads = variables_read(model.steering);
+    model.derivative_needs_auxiliary = model.derivative_needs_auxiliary ||
+                                       std::any_of(reads.begin(), reads.end(), dynamics::is_auxiliary_variable);
+    if (!ok_) return std::nullopt;
+    return start;
+  }
+
+ private:
+  // Whether the event's own group set element `e` of `id`.
+  [[nodiscard]] bool set_here(InputId id, std::size_t e = 1) const { return phase_.own_inputs.element(id, e) != nullptr; }
+
+  void report(Diagnostic d) {
+    d.loc = phase_.loc;
+    out_.add(std::move(d));
+    ok_ = false;
+  }
+
+  void unused_if_set(InputId id, std::string_view why) {
+    const input::InputValue* value = phase_.own_inputs.find(id);
+    if (!value) return;
+    const std::string_view name = input::input_spec(id).name;
+    for (std::size_t e = 1; e <= value->elements.size(); ++e)
+      if (value->elements[e - 1])
+        report(make_diagnostic(messages::steering_input_unused,
+                               value->elements.size() > 1 ? fmt::format("{}({})", name, e) : std::string(name),
+                               number_text(phase_.event_number), why));
+  }
+
+  // A channel the steering does not use: none of its law's inputs may be set in the group (its
+  // constant ALPHA, BETA, BNKANG may: they are outputs too, and initialise rate steering).
+  void unused_channel(const Channel& c, std::string_view why) {
+    for (const char* suffix : {"LAW", "PCV", "TAB", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"})
+      unused_if_set(c.id(suffix), why);
+    for (std::size_t e = 2; e <= 4; ++e)
+      if (set_here(c.id("PC"), e))
+        report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
+                               number_text(phase_.event_number), why));
+  }
+
+  // Reports a law argument computed after the attitude.
+  std::optional<VariableId> argument(InputId id) {
+    const std::optional<VariableId> v = inputs_.variable(id);
+    if (v && !computed_before_attitude(*v)) {
+      report(make_diagnostic(messages::steering_reads_late_variable, input::input_spec(id).name,
+                             variable_info(*v).name, number_text(phase_.event_number)));
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  // The channel's constant term when its group sets it (cPC(1), or ALPHA BETA BNKANG); else it is
+  // carried, and 0 until start_steering resolves it.
+  double constant_term(const Channel& c, bool& carried) {
+    if (set_here(c.id("PC"), 1)) {
+      if (c.constant && set_here(*c.constant))
+        report(make_diagnostic(messages::steering_input_unused, input::input_spec(*c.constant).name,
+                               number_text(phase_.event_number), fmt::format("{}PC(1) sets the same constant", c.prefix)));
+      return *inputs_.real(c.id("PC"), 1);
+    }
+    if (c.constant && set_here(*c.constant)) return *inputs_.real(*c.constant);
+    carried = true;
+    return 0.0;
+  }
+
+  void missing(const Channel& c, std::string_view law, std::string_view needs) {
+    report(make_diagnostic(messages::steering_input_missing, c.label + " channel", number_text(phase_.event_number),
+                           law, needs));
+  }
+
+  ChannelLaw channel_law(const Channel& c, bool& carried) {
+    const std::string law = inputs_.text(c.id("LAW")).value_or("POLY");
+    const auto not_for = [&](std::initializer_list<const char*> suffixes) {
+      for (const char* suffix : suffixes)
+        unused_if_set(c.id(suffix), fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix));
+      if (law != "POLY")
+        for (std::size_t e = 2; e <= 4; ++e)
+          if (set_here(c.id("PC"), e))
+            report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
+                                   number_text(phase_.event_number),
+                                   fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix)));
+    };
+    if (law == "TABLE") {
+      not_for({"PCV", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"});
+      if (set_here(c.id("PC"), 1))
+        report(make_diagnostic(messages::steering_input_unused, c.prefix + "PC(1)", number_text(phase_.event_number),
+                               fmt::format("the {} channel's law is TABLE ({}LAW)", c.label, c.prefix)));
+      return table_law(c);
+    }
+    if (law == "LINEAR") {
+      not_for({"PCV", "TAB", "FBV", "FBR", "FBD", "KD", "KR"});
+      return linear_law(c, carried);
+    }
+    if (law == "FEEDBACK") {
+      not_for({"PCV", "TAB", "PLE", "PLV"});
+      return feedback_law(c, carried);
+    }
+    not_for({"TAB", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"});
+    return polynomial(c.id("PC"), c.id("PCV"), constant_term(c, carried));
+  }
+
+  // Eq. V-62 (and V-45 for the body rates): coefficients from deck units of the argument to SI.
+  guidance::PolynomialLaw polynomial(InputId coefficients, InputId argument_input, double c0) {
+    guidance::PolynomialLaw law;
+    law.argument = argument(argument_input).value_or(variable_id("TDURP"));
+    const double unit = deck_unit_si(deck_, law.argument);
+    law.coefficients[0] = c0;
+    for (std::size_t i = 1; i < 4; ++i)
+      law.coefficients[i] = inputs_.real(coefficients, i + 1).value_or(0.0) / std::pow(unit, static_cast<double>(i));
+    return law;
+  }
+
+  ChannelLaw table_law(const Channel& c) {
+    const std::optional<std::string> name = inputs_.text(c.id("TAB"));
+    const input::DeckTable* table = name && !name->empty() ? deck_.find_table(*name) : nullptr;
+    if (!table) {
+      missing(c, "a table (TABLE)", fmt::format("{}TAB, the name of a $TABLE", c.prefix));
+      return guidance::PolynomialLaw{};
+    }
+    std::optional<math::AnyTable> built = math::make_any_table(table->spec, out_);
+    if (!built) {
+      ok_ = false;
+      return guidance::PolynomialLaw{};
+    }
+    for (VariableId v : table->arguments)
+      if (!computed_before_attitude(v))
+        report(make_diagnostic(messages::steering_reads_late_variable, fmt::format("{}TAB = '{}'", c.prefix, *name),
+                               variable_info(v).name, number_text(phase_.event_number)));
+    return guidance::TableLaw{std::move(*built), table->arguments, table->multiplier_variable};
+  }
+
+  // Eq. V-64: the designated later event gives the criterion and its value y2.
+  ChannelLaw linear_law(const Channel& c, bool& carried) {
+    guidance::PiecewiseLinearLaw law;
+    law.start_angle_rad = constant_term(c, carried);
+    const std::optional<double> event = inputs_.real(c.id("PLE"));
+    const std::optional<double> target = inputs_.real(c.id("PLV"));
+    if (!event || !target) {
+      missing(c, "a piecewise-linear law (LINEAR)", fmt::format("{0}PLE (the later event) and {0}PLV (its angle)", c.prefix));
+      return law;
+    }
+    // A law carried past its event holds the angle it reached there (or its group's c0).
+    if (*event <= phase_.event_number && !set_here(c.id("PLE")) && !set_here(c.id("LAW")))
+      return guidance::PolynomialLaw{.argument = variable_id("TDURP"), .coefficients = {law.start_angle_rad, 0.0, 0.0, 0.0}};
+    const input::Phase* later = deck_.find_phase(*event);
+    const std::optional<VariableId> criterion = later ? later->own_inputs.variable(input::input_id("CRITR")) : std::nullopt;
+    const std::optional<double> value = later ? later->own_inputs.real(input::input_id("VALUE")) : std::nullopt;
+    if (!later || *event <= phase_.event_number || !criterion || !value) {
+      report(make_diagnostic(messages::steering_event_not_later, c.prefix + "PLE", number_text(*event),
+                             number_text(phase_.event_number)));
+      return law;
+    }
+    if (!computed_before_attitude(*criterion))
+      report(make_diagnostic(messages::steering_reads_late_variable, c.prefix + "PLE", variable_info(*criterion).name,
+                             number_text(phase_.event_number)));
+    law.argument = *criterion;
+    law.end_argument = *value;
+    law.end_angle_rad = *target;
+    return law;
+  }
+
+  // Eq. V-65; the gains from deck units of F to SI.
+  ChannelLaw feedback_law(const Channel& c, bool& carried) {
+    guidance::FeedbackLaw law;
+    law.nominal_rad = constant_term(c, carried);
+    const std::optional<VariableId> function = argument(c.id("FBV"));
+    if (!function) {
+      if (!inputs_.variable(c.id("FBV"))) missing(c, "feedback (FEEDBACK)", fmt::format("{}FBV, the steering function", c.prefix));
+      return law;
+    }
+    law.function = *function;
+    law.function_rate = argument(c.id("FBR"));
+    law.desired = inputs_.real(c.id("FBD")).value_or(0.0);
+    const double unit = deck_unit_si(deck_, *function);
+    law.displacement_gain = inputs_.real(c.id("KD")).value_or(0.0) / unit;
+    law.rate_gain = inputs_.real(c.id("KR")).value_or(0.0) / unit;
+    return law;
+  }
+
+  guidance::RateSteering rate_steering(SteeringStart& start) {
+    guidance::RateSteering steering;
+    const std::array<std::pair<const char*, const char*>, 3> rates{
+        {{"WXPC", "WXPCV"}, {"WYPC", "WYPCV"}, {"WZPC", "WZPCV"}}};
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      const InputId coefficients = *input::find_input(input::GroupKind::gendat, rates[axis].first);
+      steering.body_rates[axis] = polynomial(coefficients, *input::find_input(input::GroupKind::gendat, rates[axis].second),
+                                             inputs_.real(coefficients, 1).value_or(0.0));
+    }
+    // The initial attitude (Eqs. V-42 to V-44): the angles the event's group sets, else the
+    // current attitude.
+    const auto given = [&](std::size_t first) {
+      bool any = false;
+      for (std::size_t c = first; c < first + 3; ++c)
+        any = any || set_here(channels()[c].id("PC"), 1) || (channels()[c].constant && set_here(*channels()[c].constant));
+      return any;
+    };
+    const auto angle = [&](const Channel& c) {
+      if (set_here(c.id("PC"), 1)) return *inputs_.real(c.id("PC"), 1);
+      return c.constant && set_here(*c.constant) ? *inputs_.real(*c.constant) : 0.0;
+    };
+    const bool inertial = given(3), aerodynamic = given(0);
+    if (inertial && aerodynamic)
+      report(make_diagnostic(messages::steering_input_unused, "ALPHA, BETA, BNKANG (or ALPPC, BETPC, BNKPC)",
+                             number_text(phase_.event_number),
+                             "the initial attitude of rate steering is given by the inertial Euler angles ROLPC(1), "
+                             "YAWPC(1), PITPC(1) too: give one set"));
+    start.quaternion = inertial      ? QuaternionStart::inertial
+                       : aerodynamic ? QuaternionStart::aerodynamic
+                                     : QuaternionStart::current;
+    if (inertial) start.initial_angles = {angle(channels()[3]), angle(channels()[4]), angle(channels()[5])};
+    if (aerodynamic) start.initial_angles = {angle(channels()[0]), angle(channels()[1]), angle(channels()[2])};
+    return steering;
+  }
+
+  const input::Deck& deck_;
+  const input::Phase& phase_;
+  const input::InputSet& inputs_;
+  Diagnostics& out_;
+  bool ok_ = true;
+};
+
+// [IL] of Eq. III-2 at the launch point: the geodetic latitude and longitude of event 1's position
+// unless LATL and LONL say otherwise (E and I coincide at t = 0), azimuth AZL.
+Mat3 launch_frame(const input::Deck& deck, const planet::Spheroid& spheroid, const Vec3& initial_position_E_m) {
+  const input::InputSet& first = deck.phases.front().inputs;
+  const planet::GeodeticPosition launch = planet::geodetic_from_r_E(spheroid, initial_position_E_m);
+  const double lat = first.real(input::input_id("LATL")).value_or(launch.lat_rad);
+  const double lon = first.real(input::input_id("LONL")).value_or(launch.lon_rad);
+  return math::make_C_LI(lat, lon, first.real(input::input_id("AZL")).value_or(0.0));
+}
+
+// The constant term of a law that has one (c0 of Eq. V-62, c1 of Eq. V-65).
+double* constant_of(ChannelLaw& law) {
+  if (auto* p = std::get_if<guidance::PolynomialLaw>(&law)) return &p->coefficients[0];
+  if (auto* f = std::get_if<guidance::FeedbackLaw>(&law)) return &f->nominal_rad;
+  return nullptr;
+}
+
+}  // namespace
+
+std::optional<SteeringStart> build_steering(const input::Deck& deck, const input::Phase& phase,
+                                            dynamics::FlightModel& model, Diagnostics& out) {
+  return SteeringBuilder(deck, phase, out).build(model);
+}
+
+std::optional<Diagnostic> start_steering(const input::Deck& deck, const SteeringStart& start,
+                                         dynamics::FlightModel& model, double event_number,
+                                         const Vec3& initial_position_E_m, const VariableValues* previous, double t,
+                                         std::span<double> x) {
+  model.C_LI = launch_frame(deck, model.spheroid, initial_position_E_m);
+  // The values at the start with the new phase's models: what the laws' arguments are there.
+  VariableValues at_start;
+  std::vector<double> dxdt(x.size(), 0.0);
+  dynamics::evaluate_all(model, t, x, dxdt, at_start);
+  if (auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
+    const std::array<VariableId, 3> angles = set_angle_variables(angular->set);
+    for (std::size_t k = 0; k < 3; ++k) {
+      ChannelLaw& law = angular->channels[k];
+      const double carried_angle = previous ? (*previous)[angles[k]] : 0.0;
+      if (auto* linear = std::get_if<guidance::PiecewiseLinearLaw>(&law)) {
+        linear->start_argument = at_start[linear->argument];
+        if (start.carried[k]) linear->start_angle_rad = carried_angle;
+        if (linear->start_argument == linear->end_argument)
+          return make_diagnostic(messages::steering_event_already_met, number_text(event_number),
+                                 linear->start_argument, variable_info(linear->argument).name);
+        continue;
+      }
+      double* constant = constant_of(law);
+      if (!start.carried[k] || !constant || !previous) continue;
+      // Carried: the constant that makes the angle continue from its value at the event.
+      *constant = 0.0;
+      *constant = carried_angle - guidance::commanded_angle(law, at_start);
+    }
+    return std::nullopt;
+  }
+  math::Quaternion q;  // rate steering: the initial quaternion (Eqs. V-42 to V-44)
+  const std::array<double, 3>& a = start.initial_angles;
+  switch (start.quaternion) {
+    case QuaternionStart::inertial:
+      q = math::quaternion_from_inertial_euler({.roll_rad = a[0], .yaw_rad = a[1], .pitch_rad = a[2]});
+      break;
+    case QuaternionStart::aerodynamic:
+      q = math::quaternion_from_aerodynamic({.bank_rad = a[2], .sideslip_rad = a[1], .attack_rad = a[0]},
+                                            at_start[variable_id("AZVELA")], at_start[variable_id("GAMMAA")],
+                                            math::make_C_GI(dynamics::position_I(x)), model.C_LI);
+      break;
+    case QuaternionStart::current:
+    case QuaternionStart::none:
+      q = previous ? math::quaternion_from_inertial_euler({.roll_rad = (*previous)[variable_id("ROLI")],
+                                                           .yaw_rad = (*previous)[variable_id("YAWI")],
+                                                           .pitch_rad = (*previous)[variable_id("PITI")]})
+                   : math::Quaternion{};
+      break;
+  }
+  x[dynamics::kQuaternionIndex] = q.e0;
+  x[dynamics::kQuaternionIndex + 1] = q.e1;
+  x[dynamics::kQuaternionIndex + 2] = q.e2;
+  x[dynamics::kQuaternionIndex + 3] = q.e3;
+  return std::nullopt;
+}
+
+}  // namespace openpost::sim
