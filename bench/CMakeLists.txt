@@ -22,3 +22,4 @@ openpost_add_bench(environment environment_bench.cpp DEPENDS planet atmosphere m
 openpost_add_bench(integrators integrators_bench.cpp DEPENDS integrators)
 openpost_add_bench(vehicle vehicle_bench.cpp DEPENDS vehicle)
 openpost_add_bench(sim sim_bench.cpp DEPENDS sim dynamics input)
+target_compile_definitions(openpost_bench_sim PRIVATE OPENPOST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

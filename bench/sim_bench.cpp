@@ -1,25 +1,26 @@
-// The simulation engine on NESC check-case 6 (a 1-slug sphere, CD = 0.1, dropped from 30 000 ft
-// over the rotating WGS-84 Earth with J2 and the 1976 atmosphere): issue 5's targets are under
-// 300 ns for one derivative evaluation and under 0.5 ms of CPU for the whole 30 s run with RK4 at
-// DT = 0.1 s, output writing excluded.
-//   BM_Case6Derivative  one evaluate_derivative, on states spread along the case's trajectory
-//   BM_Case6Run         fly(deck) from the parsed deck: set-up, 300 RK4 steps, event, no output
+// The simulation engine on two decks, the derivative and the whole trajectory:
+//   NESC check-case 6 (a 1-slug sphere dropped from 30 000 ft over the rotating WGS-84 Earth, J2,
+//   1976 atmosphere; issue 5's targets: < 300 ns a derivative, < 0.5 ms the 30 s run with RK4 at
+//   DT = 0.1 s), and examples/delta3_ascent.deck (a three-stage ascent to orbit: four engines,
+//   steering, drag, five events, ~1340 s at DT = 1 s with RK4; issue 6's target: a 600 s
+//   three-stage ascent under 1 ms).
+//   BM_*Derivative  one evaluate_derivative of the first phase's model, on printed states along the flight
+//   BM_*Run         fly(deck) from the parsed deck: set-up, steps, events; no output
 
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <cmath>
-#include <memory>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
-#include "openpost/atmosphere/factory.hpp"
 #include "openpost/core/diagnostic.hpp"
-#include "openpost/core/units.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/input/deck_reader.hpp"
-#include "openpost/planet/presets.hpp"
+#include "openpost/sim/first_phase.hpp"
 #include "openpost/sim/flight.hpp"
-#include "openpost/vehicle/aerodynamics.hpp"
 
 namespace {
 
@@ -29,71 +30,81 @@ constexpr const char* kCase6Deck = R"($GENDAT
   UNITS = 'ENGLISH', PLANET = 'WGS84', GRAV = 'J2', ATMOS = 'US1976',
   GDLAT = 0.0, LONG = 0.0, ALTITO = 30000.0, VELR = 0.0,
   WGTSG = 32.174049, SREF = 0.1963495, AERO = 'LIFTDRAG', CDT = 'CD_SPHERE',
-  INTEG = 'RK4', DT = 0.1, FESN = 100,
+  INTEG = 'RK4', DT = 0.1, PRNC = 0.5, FESN = 100,
 $END
 $GENDAT  EVENT = 100, CRITR = 'TIME', VALUE = 30.0  $END
 $TABLE   NAME = 'CD_SPHERE', ARGS = 'MACH', X = 0.0, 10.0, F = 0.1, 0.1  $END
 )";
 
-dynamics::FlightModel case6_model() {
-  math::TableSpec cd;
-  cd.name = "CD_SPHERE";
-  cd.argument_names = {"MACH"};
-  cd.breakpoints = {{0.0, 10.0}};
-  cd.values = {0.1, 0.1};
-  vehicle::AerodynamicsSettings aero;
-  aero.form = vehicle::AeroForm::lift_drag;
-  aero.reference_area_m2 = 0.1963495 * kFoot_m * kFoot_m;
-  aero.drag_or_axial = {cd};
+input::Deck read(const std::string& text, const char* name) {
   Diagnostics out;
-  return dynamics::FlightModel{
-      .planet = planet::kWgs84,
-      .spheroid = planet::Spheroid(planet::kWgs84),
-      .gravity = planet::make_gravity_field(*planet::gravity_settings_named("J2"), planet::kWgs84),
-      .atmosphere = atmosphere::make_atmosphere(atmosphere::Us1976Settings{}),
-      .wind = atmosphere::Wind(),
-      .wind_argument = variable_id("ALTITO"),
-      .aerodynamics = *vehicle::make_aerodynamics(aero, out),
-      .attitude = {},
-      .hold_down = dynamics::HoldDown::none,
-      .integrands = {},
-      .derivative_needs_auxiliary = false,
-      .phase_start_time_s = 0.0,
-      .initial_position_E_m = Vec3::Zero(),
-  };
+  std::optional<input::Deck> deck = input::read_deck_text(text, name, out);
+  if (!deck) throw std::runtime_error(std::string(name) + " does not read");
+  return std::move(*deck);
 }
 
-void BM_Case6Derivative(benchmark::State& state) {
-  const dynamics::FlightModel model = case6_model();
-  // 64 states along the drop: 30 000 ft down to 16 000 ft, falling at up to 860 ft/s, carried
-  // east by the Earth's rotation.
-  constexpr std::size_t kStates = 64;
-  std::array<std::array<double, 7>, kStates> states{};
-  for (std::size_t i = 0; i < kStates; ++i) {
-    const double f = static_cast<double>(i) / kStates;
-    const double r = 6378137.0 + (30000.0 - 14000.0 * f) * kFoot_m;
-    states[i] = {r, 13.97 * f, 0.0, -262.0 * f, 7.292115e-5 * r, 0.0, 14.593902937206};
+std::string ascent_text() {
+  std::ifstream in(OPENPOST_EXAMPLES_DIR "/delta3_ascent.deck");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The states the first phase passes through: every printed row's position, velocity and mass.
+struct States : sim::TrajectoryObserver {
+  explicit States(std::size_t size) : size_(size) {}
+  void row(const VariableValues& values, std::optional<double>) override {
+    std::vector<double> x(size_, 0.0);
+    constexpr std::array position{variable_id("XI"), variable_id("YI"), variable_id("ZI")};
+    constexpr std::array velocity{variable_id("VXI"), variable_id("VYI"), variable_id("VZI")};
+    for (std::size_t i = 0; i < 3; ++i) {
+      x[dynamics::kPositionIndex + i] = values[position[i]];
+      x[dynamics::kVelocityIndex + i] = values[velocity[i]];
+    }
+    x[dynamics::kMassIndex] = values[variable_id("MASS")];
+    x[dynamics::kQuaternionIndex] = 1.0;
+    if (values[variable_id("TIME")] < end_s) states.push_back(std::move(x));
   }
-  std::array<double, 7> dxdt{};
+  std::size_t size_;
+  double end_s = 0.0;
+  std::vector<std::vector<double>> states;
+};
+
+void derivative(benchmark::State& state, const input::Deck& deck, double first_phase_end_s) {
+  Diagnostic why;
+  const std::optional<sim::FirstPhase> phase = sim::first_phase(deck, &why);
+  if (!phase) return state.SkipWithError(why.message.c_str());
+  States along(phase->state.size());
+  along.end_s = first_phase_end_s;
+  (void)sim::fly(deck, &along);
+  if (along.states.empty()) return state.SkipWithError("no state along the first phase");
+  std::vector<double> dxdt(phase->state.size());
   VariableValues values;
   std::size_t i = 0;
   for (auto _ : state) {
-    dynamics::evaluate_derivative(model, 0.0, states[i], dxdt, values);
+    dynamics::evaluate_derivative(phase->model, 0.0, along.states[i], dxdt, values);
     benchmark::DoNotOptimize(dxdt.data());
-    i = (i + 1) % kStates;
+    i = (i + 1) % along.states.size();
   }
 }
-BENCHMARK(BM_Case6Derivative);
 
-void BM_Case6Run(benchmark::State& state) {
-  Diagnostics out;
-  const input::Deck deck = *input::read_deck_text(kCase6Deck, "case6.deck", out);
+void run(benchmark::State& state, const input::Deck& deck) {
   for (auto _ : state) {
     const sim::FlightResult result = sim::fly(deck, nullptr);
     benchmark::DoNotOptimize(result.steps);
-    if (result.end != sim::FlightEnd::final_event) state.SkipWithError("case 6 did not reach its final event");
+    if (result.end != sim::FlightEnd::final_event) state.SkipWithError("the deck did not reach its final event");
   }
 }
+
+void BM_Case6Derivative(benchmark::State& state) { derivative(state, read(kCase6Deck, "case6.deck"), 30.0); }
+void BM_Case6Run(benchmark::State& state) { run(state, read(kCase6Deck, "case6.deck")); }
+// The ascent's first-phase model (engines, drag, steering) on the states of its first 150 s.
+void BM_AscentDerivative(benchmark::State& state) { derivative(state, read(ascent_text(), "delta3_ascent.deck"), 150.0); }
+void BM_AscentRun(benchmark::State& state) { run(state, read(ascent_text(), "delta3_ascent.deck")); }
+
+BENCHMARK(BM_Case6Derivative);
 BENCHMARK(BM_Case6Run)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AscentDerivative);
+BENCHMARK(BM_AscentRun)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

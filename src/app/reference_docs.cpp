@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "openpost/atmosphere/messages.hpp"
+#include "openpost/dynamics/flight_messages.hpp"
 #include "openpost/dynamics/initial_state_messages.hpp"
 #include "openpost/events/messages.hpp"
 #include "openpost/core/variables.hpp"
@@ -17,8 +18,10 @@
 #include "openpost/orbit/messages.hpp"
 #include "openpost/planet/messages.hpp"
 #include "openpost/sim/messages.hpp"
+#include "openpost/guidance/acceleration_steering_messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
 #include "openpost/vehicle/heating_messages.hpp"
+#include "openpost/vehicle/trim_messages.hpp"
 #include "openpost/vehicle/messages.hpp"
 
 namespace openpost::app {
@@ -163,13 +166,16 @@ std::string messages_markdown() {
   section("Planet and gravity", planet::messages::all_messages);
   section("Atmosphere and winds", atmosphere::messages::all_messages);
   section("Integration", integrators::messages::all_messages);
-  section("Aerodynamics", vehicle::messages::all_messages);
+  section("Aerodynamics and propulsion", vehicle::messages::all_messages);
   section("Aerodynamic heating", vehicle::heating_messages::all_messages);
+  section("Static trim", vehicle::trim_messages::all_messages);
   section("Conic elements and orbital initial conditions", orbit::messages::all_messages);
   section("Initial state", dynamics::messages::initial_state_messages);
+  section("Equations of motion", dynamics::messages::all_messages);
   section("Events", events::messages::all_messages);
   section("Simulation", sim::messages::all_messages);
   section("Steering", sim::messages::all_steering_messages);
+  section("Steering solution", guidance::messages::all_steering_solution_messages);
   return out;
 }
 

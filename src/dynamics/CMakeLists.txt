@@ -3,8 +3,10 @@ openpost_add_domain(dynamics
     initial_state.cpp
     # the equations of motion and the auxiliary outputs (Eqs. VI-2, VI-3, VI-36 to VI-38, VII-1, VII-2, VII-7)
     attitude.cpp
+    force_stage.cpp
     equations_of_motion.cpp
     heating_stage.cpp
+    trim_stage.cpp
     auxiliary.cpp
     # instantaneous velocity additions at events (Eqs. VI-15 to VI-17)
     impulse.cpp

@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "openpost/dynamics/state_layout.hpp"
+#include "openpost/guidance/rate_kinematics.hpp"
 #include "openpost/guidance/steering.hpp"
 #include "openpost/math/angle_extraction.hpp"
 #include "openpost/math/quaternion.hpp"
@@ -45,13 +46,13 @@ Mat3 velocity_frame_C_AG(const Vec3& v_G) {
 }
 
 Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI, const Vec3& v_air_G,
-                       VariableValues& values, std::span<double> dxdt) {
+                       VariableValues& values, const SolvedAngles& solved) {
   const guidance::ReferenceFrames frames{.C_LI = model.C_LI, .C_GI = C_GI, .C_AG = velocity_frame_C_AG(v_air_G)};
   Mat3 C_BI;
   std::optional<guidance::AngleSet> steered_set;  // its angles are written as commanded
-  Vec3 body_rates = Vec3::Zero();
   if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
-    const std::array<double, 3> angles = guidance::commanded_angles(*angular, values);
+    std::array<double, 3> angles = guidance::commanded_angles(*angular, values);
+    for (std::size_t k = 0; k < 3; ++k) angles[k] = solved[k].value_or(angles[k]);
     C_BI = guidance::attitude_C_BI(angular->set, angles, frames);
     steered_set = angular->set;
     const Triple& ids = angular->set == guidance::AngleSet::aerodynamic  ? kAerodynamicAngles
@@ -59,19 +60,10 @@ Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, cons
                                                                             : kRelativeEuler;
     set_angles(values, ids, angles);
   } else {
-    // Rate steering: [LB] from the integrated quaternion (Eq. III-4, normalised on use) and its
-    // rate from the commanded body rates (Eqs. V-40, V-41).
-    const auto& rates = std::get<guidance::RateSteering>(model.steering);
-    const math::Quaternion q = quaternion_of(x);
-    body_rates = guidance::commanded_body_rates(rates, values);
-    C_BI = math::make_C_BL(q) * model.C_LI;
-    const math::Quaternion q_dot = math::quaternion_rate(q, body_rates);
-    dxdt[kQuaternionIndex] = q_dot.e0;
-    dxdt[kQuaternionIndex + 1] = q_dot.e1;
-    dxdt[kQuaternionIndex + 2] = q_dot.e2;
-    dxdt[kQuaternionIndex + 3] = q_dot.e3;
+    // Rate steering: [LB] from the integrated quaternion (Eq. III-4, normalised on use); its rate
+    // comes after the forces (evaluate_body_rates).
+    C_BI = math::make_C_BL(quaternion_of(x)) * model.C_LI;
   }
-  set_components(values, kBodyRates, body_rates);
   // The angle sets not steered, from the actual body axes: the aerodynamic angles from [AB] =
   // [IB][IA]^T, whose first column is the relative wind in body axes (Eqs. V-19, VII-8); the
   // Euler angles by Eqs. VII-9 and VII-10.
@@ -89,6 +81,44 @@ Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, cons
   }
   values[kTotalAlpha] = vehicle::total_angle_of_attack_rad(values[kAlpha], values[kBeta]);  // Eq. V-20
   return C_BI;
+}
+
+void evaluate_body_rates(const FlightModel& model, std::span<const double> x, const BodyRateConditions& c,
+                         VariableValues& values, std::span<double> dxdt) {
+  const auto* rates = std::get_if<guidance::RateSteering>(&model.steering);
+  if (!rates) {
+    set_components(values, kBodyRates, Vec3::Zero());
+    return;
+  }
+  const Vec3 given_body = guidance::commanded_body_rates(*rates, values);
+  const Vec3 given_angles = guidance::commanded_angle_rates(*rates, values);
+  Vec3 body_rates = given_body;  // option 1, Eq. V-45
+  const Vec3 geographic_rate_G = guidance::geographic_frame_rate_G(c.r_I, c.v_I, c.C_GI);
+  if (rates->option == 9) {  // relative Euler angle rates (Eqs. V-54, V-55)
+    const Vec3 reference_B = c.C_BI * c.C_GI.transpose() * geographic_rate_G;
+    const math::RelativeEulerAngles angles{.yaw_rad = values[kRelativeEuler[0]], .pitch_rad = values[kRelativeEuler[1]],
+                                           .roll_rad = values[kRelativeEuler[2]]};
+    body_rates = guidance::option_body_rates(9, given_body, given_angles,
+                                             guidance::relative_rate_kinematics(angles, reference_B));
+  } else if (rates->option != 1) {
+    // Aerodynamic angle rates (Eqs. V-46 to V-53): the velocity system A turns with the
+    // atmosphere-relative velocity, whose rate in G's axes is [IG](a_I - omega x v_I) - omega_G x
+    // v_G (Eqs. V-56 to V-61; the wind's own rate of change is left out).
+    const Vec3 v_air_dot_G = c.C_GI * (c.a_I - c.planet_rate_I.cross(c.v_I)) - geographic_rate_G.cross(c.v_air_G);
+    const Mat3 C_AG = velocity_frame_C_AG(c.v_air_G);
+    const Vec3 velocity_frame_rate_A = C_AG * geographic_rate_G + guidance::velocity_frame_rate_A(c.v_air_G, v_air_dot_G);
+    const Vec3 reference_B = c.C_BI * (C_AG * c.C_GI).transpose() * velocity_frame_rate_A;
+    const math::AerodynamicAngles angles{.bank_rad = values[kBank], .sideslip_rad = values[kBeta],
+                                         .attack_rad = values[kAlpha]};
+    body_rates = guidance::option_body_rates(rates->option, given_body, given_angles,
+                                             guidance::aerodynamic_rate_kinematics(angles, reference_B));
+  }
+  set_components(values, kBodyRates, body_rates);
+  const math::Quaternion q_dot = math::quaternion_rate(quaternion_of(x), body_rates);  // Eqs. V-40, V-41
+  dxdt[kQuaternionIndex] = q_dot.e0;
+  dxdt[kQuaternionIndex + 1] = q_dot.e1;
+  dxdt[kQuaternionIndex + 2] = q_dot.e2;
+  dxdt[kQuaternionIndex + 3] = q_dot.e3;
 }
 
 }  // namespace openpost::dynamics

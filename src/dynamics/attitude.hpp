@@ -2,6 +2,8 @@
 // The "attitude" stage of the equations of motion (docs/steering.md): the body axes the phase's
 // steering puts the vehicle in, and every attitude output.
 
+#include <array>
+#include <optional>
 #include <span>
 
 #include "openpost/core/linear_algebra.hpp"
@@ -12,11 +14,33 @@ namespace openpost::dynamics {
 
 // C_BI, inertial to body, from the phase's steering at `values` (which hold everything computed
 // before the attitude: time, position, velocities, air data, mass) and, under rate steering, the
-// quaternion of the state x, whose rate it writes to dxdt (Eq. V-40). Writes ALPHA BETA BNKANG
-// ALPTOT, the inertial and relative Euler angles and the body rates. C_GI is [IG] at the
-// position, v_air_G the atmosphere-relative velocity in the geographic frame.
+// quaternion of the state x. Writes ALPHA BETA BNKANG ALPTOT and the inertial and relative Euler
+// angles. C_GI is [IG] at the
+// position, v_air_G the atmosphere-relative velocity in the geographic frame. Under angular
+// steering a channel whose angle `solved` holds (generalized acceleration steering) takes it
+// instead of its law's.
+using SolvedAngles = std::array<std::optional<double>, 3>;
 [[nodiscard]] Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI,
-                                     const Vec3& v_air_G, VariableValues& values, std::span<double> dxdt);
+                                     const Vec3& v_air_G, VariableValues& values, const SolvedAngles& solved = {});
+
+// What the body rates of rate steering options 2 to 9 read of the state and its derivative.
+struct BodyRateConditions {
+  Vec3 r_I;
+  Vec3 v_I;
+  Vec3 a_I;  // the translational acceleration the derivative integrates
+  Vec3 planet_rate_I;
+  Mat3 C_GI;
+  Mat3 C_BI;
+  Vec3 v_air_G;
+};
+
+// The body rates ROLBD PITBD YAWBD (0 under angular steering) and, under rate steering, the
+// quaternion's rate into dxdt (Eqs. V-40, V-41), from the option's polynomials (Eqs. V-45 to
+// V-55) and, for options 2 to 9, the rotation of the reference frame (Eqs. V-56 to V-61). Called
+// after the forces: options 2 to 8 need the acceleration, which the attitude at x fixes whatever
+// the rates, so the velocity frame's rotation is exact. Reads the angles evaluate_attitude wrote.
+void evaluate_body_rates(const FlightModel& model, std::span<const double> x, const BodyRateConditions& conditions,
+                         VariableValues& values, std::span<double> dxdt);
 
 // [GA], Eq. III-8, from the velocity itself: x_A along v_G, y_A horizontal to its right, the
 // same matrix as make_C_AG(Az, gamma) without trigonometry. A vertical velocity takes Az = 0, a

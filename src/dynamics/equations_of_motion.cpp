@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "openpost/core/constants.hpp"
+#include "openpost/dynamics/flight_messages.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/math/frames.hpp"
 #include "openpost/planet/geodetic.hpp"
 #include "attitude.hpp"
+#include "force_stage.hpp"
 #include "heating_stage.hpp"
 #include "variable_groups.hpp"
 
@@ -17,7 +18,6 @@ namespace {
 
 using namespace variable_groups;
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 static_assert(kVelocityLosses.size() <= kVelocityLossCount);
 
 // Velocity losses (Eq. VII-28) along u, the inertial or atmosphere-relative velocity's direction
@@ -118,50 +118,32 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   values[kImpulse] = model.impulse_at_event_m_s;
   values[kImpulsePropellant] = model.impulse_propellant_at_event_N;
 
-  // Attitude from the phase's steering (Eqs. V-40 to V-65, docs/steering.md).
-  const Mat3 C_BI = evaluate_attitude(model, x, C_GI, v_air_G, values, dxdt);
-
-  // Aerodynamic forces (Eqs. V-14 to V-21); thrust comes with the vehicle models.
-  const vehicle::AeroForces aero =
-      vehicle::aerodynamic_forces(model.aerodynamics, values, dynamic_pressure_Pa, values[kAlpha]);
-  values[kCd] = aero.coefficients.cd;
-  values[kCl] = aero.coefficients.cl;
-  values[kCy] = aero.coefficients.cy;
-  values[kCa] = aero.coefficients.ca;
-  values[kCn] = aero.coefficients.cn;
-  values[kDrag] = aero.drag_N;
-  values[kLift] = aero.lift_N;
-  values[kSide] = aero.side_N;
-  set_components(values, kAeroForceB, aero.force_B_N);
-
-  // Aeroheating (Eqs. V-23 to V-39): the rates from the air data above, the heat loads from the state.
-  evaluate_heating(model.heating, x, dxdt, values);
-
-  // Propulsion (Eqs. V-6 to V-13) and the weight flow, dW/dt = -W_dot (Eq. V-4).
-  const vehicle::PropulsionOutput thrust =
-      model.propulsion.thrusting()
-          ? vehicle::evaluate_propulsion(model.propulsion, values, air.pressure_Pa, air.temperature_K)
-          : vehicle::PropulsionOutput{};
-  values[kThrottle] = thrust.throttle;
-  values[kThrust] = thrust.thrust_N;
-  values[kVacuumThrust] = thrust.vacuum_thrust_N;
-  set_components(values, kThrustForceB, thrust.force_B_N);
-  values[kWeightRate] = -thrust.weight_flow_N_s;
-  values[kDeliveredIsp] = thrust.weight_flow_N_s > 0.0 ? thrust.thrust_N / thrust.weight_flow_N_s : kNaN;
-  values[kVacuumIsp] = thrust.weight_flow_N_s > 0.0 ? thrust.vacuum_thrust_N / thrust.weight_flow_N_s : kNaN;
-  dxdt[kMassIndex] = -thrust.weight_flow_N_s / kStandardGravity_m_s2;
-  dxdt[kPropellantConsumedIndex] = thrust.weight_flow_N_s;
-
-  // Gravity (Eqs. IV-2 to IV-4) and the sensed acceleration, Eq. V-22. A massless vehicle (no
-  // WGTSG) can only coast: the flight refuses one with aerodynamics or engines.
+  // Gravity (Eqs. IV-2 to IV-4).
   const Vec3 g_I = planet::gravity_acceleration_I(model.gravity, r_I);
   set_components(values, kGravity, g_I);
   values[kGravityMagnitude] = g_I.norm();
-  const Vec3 sensed_B = mass_kg > 0.0 ? Vec3((aero.force_B_N + thrust.force_B_N) / mass_kg) : Vec3::Zero();
-  const Vec3 sensed_I = C_BI.transpose() * sensed_B;  // Eq. VII-7: [IB]^-1 (A_TB + A_AB)
-  set_components(values, kSensedB, sensed_B);
-  set_components(values, kSensed, sensed_I);
-  values[kSensedMagnitude] = sensed_I.norm();
+
+  // The force part (force_stage.hpp): attitude -> static trim -> aerodynamic forces ->
+  // propulsion -> sensed acceleration (Eq. V-22), solved for the controls of generalized
+  // acceleration steering (Eqs. V-66 to V-68).
+  const Forces forces = evaluate_forces(model, x,
+                                        ForceConditions{.C_GI = C_GI, .v_air_G = v_air_G, .air = air,
+                                                        .dynamic_pressure_Pa = dynamic_pressure_Pa,
+                                                        .mass_kg = mass_kg},
+                                        values);
+  const Mat3& C_BI = forces.C_BI;
+  const vehicle::PropulsionOutput& thrust = forces.thrust;
+  const Vec3& sensed_I = forces.sensed_I;
+
+  // The weight flow, dW/dt = -W_dot (Eq. V-4).
+  if (thrust.weight_flow_N_s > 0.0 && !(mass_kg > 0.0))
+    throw DiagnosticError(make_diagnostic(messages::mass_exhausted, mass_kg, thrust.thrust_N));
+  dxdt[kMassIndex] = -thrust.weight_flow_N_s / kStandardGravity_m_s2;
+  dxdt[kPropellantConsumedIndex] = thrust.weight_flow_N_s;
+
+  // Aeroheating (Eqs. V-23 to V-39): the rates from the air data and attitude above, the heat
+  // loads from the state.
+  evaluate_heating(model.heating, x, dxdt, values);
 
   // Translational equations, Eq. VI-3, with the launch hold-down (Eqs. VI-36 to VI-38).
   Vec3 a_I = g_I + sensed_I;
@@ -182,7 +164,14 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   set_vector(dxdt, kPositionIndex, v_I);
   set_vector(dxdt, kVelocityIndex, a_I);
 
-  velocity_losses(model, thrust, aero.force_B_N, g_I, C_BI, x, dxdt, values);
+  // The body rates and, under rate steering, the quaternion's rate (Eqs. V-40 to V-61): after the
+  // acceleration, which options 2 to 8 read.
+  evaluate_body_rates(model, x,
+                      BodyRateConditions{.r_I = r_I, .v_I = v_I, .a_I = a_I, .planet_rate_I = omega_I, .C_GI = C_GI,
+                                         .C_BI = C_BI, .v_air_G = v_air_G},
+                      values, dxdt);
+
+  velocity_losses(model, thrust, forces.aero.force_B_N, g_I, C_BI, x, dxdt, values);
 
   // User integrals (POST's additional integrals).
   const std::size_t integrals = model.integrands.size();

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <vector>
 
-#include "attitude.hpp"
+#include "force_stage.hpp"
 #include "openpost/core/constants.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
@@ -16,12 +16,18 @@ namespace {
 
 using namespace variable_groups;
 
-// The body axes at (t, x): the derivative's values, then the attitude stage again from them.
+// The body axes at (t, x), as the derivative's force part puts them (generalized acceleration
+// steering solved): the derivative's values, then the force part again from them.
 Mat3 body_axes_C_BI(const FlightModel& model, double t, std::span<const double> x, VariableValues& values) {
   std::vector<double> dxdt(x.size());
   evaluate_derivative(model, t, x, dxdt, values);
   const Mat3 C_GI = math::make_C_GI(position_I(x));
-  return evaluate_attitude(model, x, C_GI, C_GI * components(values, kAirVelocity), values, dxdt);
+  const ForceConditions conditions{.C_GI = C_GI,
+                                   .v_air_G = C_GI * components(values, kAirVelocity),
+                                   .air = model.atmosphere->evaluate(values[kAltitude]),
+                                   .dynamic_pressure_Pa = values[kDynamicPressure],
+                                   .mass_kg = x[kMassIndex]};
+  return evaluate_forces(model, x, conditions, values).C_BI;
 }
 
 // The speed the velocity losses are taken along.

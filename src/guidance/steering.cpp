@@ -27,12 +27,21 @@ Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const Refe
   return Mat3::Identity();
 }
 
+namespace {
+
+Vec3 polynomials_at(const std::array<PolynomialLaw, 3>& laws, const VariableValues& values) {  // Eq. V-45
+  return {laws[0].at(values[laws[0].argument]), laws[1].at(values[laws[1].argument]),
+          laws[2].at(values[laws[2].argument])};
+}
+
+}  // namespace
+
 Vec3 commanded_body_rates(const RateSteering& steering, const VariableValues& values) {
-  const auto rate = [&](std::size_t axis) {  // Eq. V-45
-    const PolynomialLaw& law = steering.body_rates[axis];
-    return law.at(values[law.argument]);
-  };
-  return {rate(0), rate(1), rate(2)};
+  return polynomials_at(steering.body_rates, values);
+}
+
+Vec3 commanded_angle_rates(const RateSteering& steering, const VariableValues& values) {
+  return polynomials_at(steering.angle_rates, values);
 }
 
 }  // namespace openpost::guidance

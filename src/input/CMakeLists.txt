@@ -12,9 +12,12 @@ openpost_add_domain(input
     deck_builder.cpp
     initial_conditions_check.cpp
     table_builder.cpp
+    deck_tables.cpp
+    propulsion_settings.cpp
     mass_check.cpp
     search_check.cpp
     deck_reader.cpp
     deck_writer.cpp
     environment_settings.cpp
+    heating_settings.cpp
   DEPENDS core math planet atmosphere vehicle)

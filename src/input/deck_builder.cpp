@@ -97,6 +97,14 @@ void check_events(const std::vector<const BoundGroup*>& gendat, Diagnostics& out
 
 std::string phase_label(const Phase& p) { return fmt::format("$GENDAT (event {})", p.event_number); }
 
+bool sets_input_in(const Phase& p, std::initializer_list<std::string_view> categories) {
+  for (std::size_t i = 0; i < all_inputs().size(); ++i)
+    if (p.inputs.set_here(static_cast<InputId>(i)))
+      for (std::string_view category : categories)
+        if (all_inputs()[i].category == category) return true;
+  return false;
+}
+
 std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units, const std::string& path,
                                Diagnostics& out) {
   std::vector<const BoundGroup*> gendat, tables;
@@ -147,13 +155,11 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
   deck.tables = build_tables(tables, deck.phases, units, out);
   check_aerodynamics(deck.phases, out);
   check_mass_changes(deck.phases, out);
+  check_heating(deck, out);
+  check_propulsion(deck, out);
   // The environment of the first phase, and of every later phase whose group changes it.
   for (const Phase& phase : deck.phases) {
-    bool changes = &phase == &deck.phases.front();
-    for (std::size_t i = 0; i < all_inputs().size() && !changes; ++i) {
-      const std::string_view category = all_inputs()[i].category;
-      changes = (category == "planet" || category == "atmosphere") && phase.inputs.set_here(static_cast<InputId>(i));
-    }
+    const bool changes = &phase == &deck.phases.front() || sets_input_in(phase, {"planet", "atmosphere"});
     if (changes && !out.has_errors()) (void)environment_settings(deck, phase, out);
   }
   if (search) {

@@ -3,8 +3,10 @@
 // carry-over rule, the final event, initial conditions, tables and their uses, the search
 // problem. Every problem is reported; a deck is returned only when there is no error.
 
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "bind.hpp"
@@ -22,6 +24,11 @@ std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& tables
                                     UnitSystem units, Diagnostics& out);
 void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out);
 void check_mass_changes(const std::vector<Phase>& phases, Diagnostics& out);
+void check_heating(const Deck& deck, Diagnostics& out);     // heating_settings.cpp
+void check_propulsion(const Deck& deck, Diagnostics& out);  // propulsion_settings.cpp
+
+// Whether the phase's own group sets an input of one of the schema categories ("heating", ...).
+[[nodiscard]] bool sets_input_in(const Phase& p, std::initializer_list<std::string_view> categories);
 
 // "$GENDAT (event 2)": how diagnostics name a phase's group.
 [[nodiscard]] std::string phase_label(const Phase& p);

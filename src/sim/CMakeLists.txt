@@ -2,10 +2,11 @@ openpost_add_domain(sim
   SOURCES
     # one phase's models and settings from the deck (STYLE.md P2)
     phase_setup.cpp
-    propulsion_setup.cpp
     steering_setup.cpp
-    heating_setup.cpp
+    acceleration_steering_setup.cpp
+    trim_setup.cpp
     event_vehicle.cpp
+    first_phase_setup.cpp
     initial_conditions.cpp
     event_specs.cpp
     # the propagation loop: phases, events, pseudo-aborts (manual Section VI)

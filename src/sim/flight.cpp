@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 #include <variant>
 
-#include "event_vehicle.hpp"
 #include "event_specs.hpp"
-#include "initial_conditions.hpp"
+#include "event_vehicle.hpp"
+#include "first_phase_setup.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/events/crossing.hpp"
@@ -95,26 +95,12 @@ class Flight {
   // Event 1: the first phase, the initial state, and the events that start being watched.
   bool start() {
     active_ = deck_.phases.front();
-    Diagnostics problems;
-    std::optional<PhaseSetup> setup = build_phase(deck_, active_, 0.0, Vec3::Zero(), problems);
-    if (!setup) return fail(make_diagnostic(messages::phase_not_built, number_text(active_.event_number), 0.0,
-                                            first_error_text(problems)));
-    setup_ = std::move(*setup);
-    try {
-      x_ = initial_state(active_.inputs, *setup_);
-    } catch (const DiagnosticError& e) {
-      return fail(make_diagnostic(messages::initial_state, e.diagnostic().message));
-    }
-    initial_position_E_m_ = dynamics::position_I(x_);  // E and I coincide at t = 0
-    setup_->model.initial_position_E_m = initial_position_E_m_;
-    if (const std::optional<Diagnostic> problem = start_steering(deck_, setup_->steering_start, setup_->model,
-                                                                 active_.event_number, initial_position_E_m_, nullptr,
-                                                                 0.0, x_))
-      return fail(make_diagnostic(messages::phase_not_built, number_text(active_.event_number), 0.0, problem->message));
-    if (!(x_[dynamics::kMassIndex] > 0.0) &&
-        (setup_->model.aerodynamics.form != vehicle::AeroForm::none || setup_->model.propulsion.thrusting()))
-      return fail(make_diagnostic(messages::initial_state,
-                                  "the vehicle has aerodynamics or engines but no mass: give WGTSG (its weight) in event 1"));
+    std::variant<StartedPhase, Diagnostic> started_phase = start_first_phase(deck_);
+    if (Diagnostic* problem = std::get_if<Diagnostic>(&started_phase)) return fail(std::move(*problem));
+    StartedPhase& first = std::get<StartedPhase>(started_phase);
+    setup_ = std::move(first.setup);
+    x_ = std::move(first.state);
+    initial_position_E_m_ = setup_->model.initial_position_E_m;
     t_ = 0.0;
     schedule_.emplace(event_specs(deck_), deck_.phases.front().inputs.real(input::input_id("FESN")).value_or(0.0));
     begin_phase_run();

@@ -8,12 +8,14 @@
 
 #include "openpost/atmosphere/factory.hpp"
 #include "openpost/input/environment_settings.hpp"
+#include "openpost/input/heating_settings.hpp"
+#include "openpost/input/propulsion_settings.hpp"
+#include "openpost/input/deck_tables.hpp"
 #include "openpost/input/schema.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/planet/gravity_field.hpp"
 #include "openpost/sim/messages.hpp"
-#include "heating_setup.hpp"
-#include "propulsion_setup.hpp"
+#include "trim_setup.hpp"
 
 namespace openpost::sim {
 namespace {
@@ -21,19 +23,6 @@ namespace {
 using input::input_id;
 
 using messages::number_text;
-
-// The table names of array input `id` (CDT(1..8), ...), skipping unset and '' elements.
-std::vector<math::TableSpec> tables_named(const input::Deck& deck, const input::InputSet& inputs, input::InputId id) {
-  std::vector<math::TableSpec> specs;
-  const input::InputValue* value = inputs.find(id);
-  if (!value) return specs;
-  for (std::size_t e = 1; e <= value->elements.size(); ++e) {
-    const std::optional<std::string> name = inputs.text(id, e);
-    if (!name || name->empty()) continue;
-    if (const input::DeckTable* table = deck.find_table(*name)) specs.push_back(table->spec);
-  }
-  return specs;
-}
 
 std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, const input::InputSet& inputs,
                                                        Diagnostics& out) {
@@ -45,9 +34,9 @@ std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, 
   settings.reference_area_m2 = inputs.real(input_id("SREF")).value_or(0.0);
   settings.reference_length_m = inputs.real(input_id("LREF")).value_or(0.0);
   const bool lift_drag = settings.form == vehicle::AeroForm::lift_drag;
-  settings.drag_or_axial = tables_named(deck, inputs, lift_drag ? input_id("CDT") : input_id("CAT"));
-  settings.lift_or_normal = tables_named(deck, inputs, lift_drag ? input_id("CLT") : input_id("CNT"));
-  settings.side = tables_named(deck, inputs, input_id("CYT"));
+  settings.drag_or_axial = input::tables_named(deck, inputs, lift_drag ? input_id("CDT") : input_id("CAT"));
+  settings.lift_or_normal = input::tables_named(deck, inputs, lift_drag ? input_id("CLT") : input_id("CNT"));
+  settings.side = input::tables_named(deck, inputs, input_id("CYT"));
   return vehicle::make_aerodynamics(settings, out);
 }
 
@@ -62,6 +51,9 @@ std::vector<TableRead> table_reads(const dynamics::FlightModel& model) {
   const vehicle::AerodynamicsModel& aero = model.aerodynamics;
   std::vector<const vehicle::CoefficientSum*> sums{&aero.drag_or_axial, &aero.lift_or_normal, &aero.side,
                                                    &model.propulsion.throttle_table};
+  for (const vehicle::CoefficientSum& trim : model.trim.cg_tables) sums.push_back(&trim);
+  sums.push_back(&model.trim.pitch_moment);
+  sums.push_back(&model.trim.yaw_moment);
   for (const vehicle::Engine& engine : model.propulsion.engines) {
     sums.push_back(&engine.vacuum_thrust_table);
     sums.push_back(&engine.flow_rate_table);
@@ -113,15 +105,17 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
   const std::size_t errors_before = out.error_count();
   const std::optional<input::EnvironmentSettings> environment = input::environment_settings(deck, phase, out);
   std::optional<vehicle::AerodynamicsModel> aero = aerodynamics(deck, inputs, out);
-  std::optional<vehicle::PropulsionModel> engines = propulsion(deck, inputs, out);
-  std::optional<vehicle::HeatingModel> heat = heating(deck, inputs, out);
+  std::optional<vehicle::PropulsionModel> engines =
+      vehicle::make_propulsion(input::propulsion_settings(deck, inputs), out);
+  std::optional<vehicle::HeatingModel> heat = vehicle::make_heating(input::heating_settings(deck, inputs), out);
+  std::optional<vehicle::TrimModel> balance = aero && engines ? trim(deck, inputs, *aero, *engines, out) : std::nullopt;
   std::optional<atmosphere::Wind> wind;
   std::unique_ptr<atmosphere::Atmosphere> air;
   if (environment) {
     wind = atmosphere::make_wind(environment->wind, out);
     air = atmosphere::make_atmosphere(environment->atmosphere, out);
   }
-  if (!environment || !aero || !engines || !heat || !wind || !air || out.error_count() > errors_before) return std::nullopt;
+  if (!environment || !aero || !engines || !heat || !balance || !wind || !air || out.error_count() > errors_before) return std::nullopt;
 
   PhaseSetup setup{
       .model = dynamics::FlightModel{
@@ -133,7 +127,9 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
           .wind_argument = find_variable(wind->argument_name()).value_or(variable_id("ALTITO")),
           .aerodynamics = std::move(*aero),
           .heating = std::move(*heat),
+          .trim = std::move(*balance),
           .steering = {},  // steering_setup.hpp
+          .acceleration_steering = {},  // steering_setup.hpp
           .C_LI = Mat3::Identity(),
           .propulsion = std::move(*engines),
           .propellant_loaded_N = inputs.real(input_id("WPROPI")).value_or(0.0),

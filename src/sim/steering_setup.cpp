@@ -9,12 +9,14 @@
 
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
+#include "openpost/guidance/rate_kinematics.hpp"
 #include "openpost/input/schema.hpp"
 #include "openpost/math/frames.hpp"
 #include "openpost/math/quaternion.hpp"
 #include "openpost/planet/geodetic.hpp"
 #include "openpost/sim/messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
+#include "acceleration_steering_setup.hpp"
 
 namespace openpost::sim {
 namespace {
@@ -88,9 +90,11 @@ std::vector<VariableId> variables_read(const guidance::Steering& steering) {
       const std::vector<VariableId> more = guidance::variables_read(law);
       reads.insert(reads.end(), more.begin(), more.end());
     }
-  else
-    for (const guidance::PolynomialLaw& rate : std::get<guidance::RateSteering>(steering).body_rates)
-      reads.push_back(rate.argument);
+  else {
+    const auto& rates = std::get<guidance::RateSteering>(steering);
+    for (const guidance::PolynomialLaw& rate : rates.body_rates) reads.push_back(rate.argument);
+    for (const guidance::PolynomialLaw& rate : rates.angle_rates) reads.push_back(rate.argument);
+  }
   return reads;
 }
 
@@ -115,7 +119,9 @@ class SteeringBuilder {
       for (std::size_t c = 0; c < channels().size(); ++c)
         if (std::find(used.begin(), used.end(), c) == used.end())
           unused_channel(channels()[c], fmt::format("STEER = '{}' does not steer the {}", option, channels()[c].label));
-      for (const char* rate : {"WXPC", "WYPC", "WZPC", "WXPCV", "WYPCV", "WZPCV"})
+      for (const char* rate : {"RATOPT", "WXPC", "WYPC", "WZPC", "WXPCV", "WYPCV", "WZPCV", "ALPDPC", "ALPDPCV", "BETDPC",
+                               "BETDPCV", "BNKDPC", "BNKDPCV", "YAWDPC", "YAWDPCV", "PITDPC", "PITDPCV", "ROLDPC",
+                               "ROLDPCV"})
         unused_if_set(*input::find_input(input::GroupKind::gendat, rate), "only rate steering (STEER = 'RATES') uses it");
       model.steering = std::move(steering);
     }
@@ -299,13 +305,31 @@ class SteeringBuilder {
 
   guidance::RateSteering rate_steering(SteeringStart& start) {
     guidance::RateSteering steering;
-    const std::array<std::pair<const char*, const char*>, 3> rates{
-        {{"WXPC", "WXPCV"}, {"WYPC", "WYPCV"}, {"WZPC", "WZPCV"}}};
-    for (std::size_t axis = 0; axis < 3; ++axis) {
-      const InputId coefficients = *input::find_input(input::GroupKind::gendat, rates[axis].first);
-      steering.body_rates[axis] = polynomial(coefficients, *input::find_input(input::GroupKind::gendat, rates[axis].second),
-                                             inputs_.real(coefficients, 1).value_or(0.0));
+    steering.option = static_cast<std::size_t>(inputs_.integer(input::input_id("RATOPT")).value_or(1));
+    // The six rate polynomials in the order of guidance::given_rates; those the option does not
+    // take may not be set in the event's group.
+    const std::array<std::string_view, 3> angle_rates =
+        steering.option == 9 ? std::array<std::string_view, 3>{"YAWD", "PITD", "ROLD"}
+                             : std::array<std::string_view, 3>{"ALPD", "BETD", "BNKD"};
+    const std::array<std::string_view, 6> prefixes{"WX", "WY", "WZ", angle_rates[0], angle_rates[1], angle_rates[2]};
+    const std::array<bool, 6> option_takes = guidance::given_rates(steering.option);
+    for (std::size_t k = 0; k < 6; ++k) {
+      const InputId coefficients = *input::find_input(input::GroupKind::gendat, std::string(prefixes[k]) + "PC");
+      const InputId argument = *input::find_input(input::GroupKind::gendat, std::string(prefixes[k]) + "PCV");
+      if (!option_takes[k]) {
+        const std::string why = fmt::format("rate steering option {} (RATOPT) does not take it", steering.option);
+        unused_if_set(coefficients, why);
+        unused_if_set(argument, why);
+        continue;
+      }
+      guidance::PolynomialLaw law = polynomial(coefficients, argument, inputs_.real(coefficients, 1).value_or(0.0));
+      (k < 3 ? steering.body_rates[k] : steering.angle_rates[k - 3]) = law;
     }
+    for (std::string_view unused : steering.option == 9 ? std::array<std::string_view, 3>{"ALPD", "BETD", "BNKD"}
+                                                        : std::array<std::string_view, 3>{"YAWD", "PITD", "ROLD"})
+      for (std::string_view suffix : {"PC", "PCV"})
+        unused_if_set(*input::find_input(input::GroupKind::gendat, std::string(unused) + std::string(suffix)),
+                      fmt::format("rate steering option {} (RATOPT) does not take it", steering.option));
     // The initial attitude (Eqs. V-42 to V-44): the angles the event's group sets, else the
     // current attitude.
     const auto given = [&](std::size_t first) {
@@ -360,7 +384,12 @@ double* constant_of(ChannelLaw& law) {
 
 std::optional<SteeringStart> build_steering(const input::Deck& deck, const input::Phase& phase,
                                             dynamics::FlightModel& model, Diagnostics& out) {
-  return SteeringBuilder(deck, phase, out).build(model);
+  std::optional<SteeringStart> start = SteeringBuilder(deck, phase, out).build(model);
+  std::optional<std::array<VariableId, 3>> channel_variables;
+  if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering))
+    channel_variables = set_angle_variables(angular->set);
+  if (!build_acceleration_steering(deck, phase, channel_variables, model, out)) return std::nullopt;
+  return start;
 }
 
 std::optional<Diagnostic> start_steering(const input::Deck& deck, const SteeringStart& start,

@@ -8,4 +8,6 @@ openpost_add_domain(vehicle
     # aerodynamic heating (manual Eqs. V-23 to V-39)
     heating_correlations.cpp
     heating.cpp
+    # static trim (manual Eqs. VI-18 to VI-26)
+    trim.cpp
   DEPENDS core math)

@@ -19,8 +19,9 @@ class SettingsCheck {
 
   void require(bool ok, std::string_view setting, double value, std::string_view requirement) {
     if (ok) return;
-    Diagnostic d = make_diagnostic(heating_messages::setting_invalid, heat_rate_option_name(option_), setting,
-                                   value, requirement);
+    const std::string shown = std::isnan(value) ? std::string("(not set)") : fmt::format("{}", value);
+    Diagnostic d = make_diagnostic(heating_messages::setting_invalid, heat_rate_option_name(option_), setting, shown,
+                                   requirement);
     d.key_path = std::string(setting);
     d.expected = std::string(requirement);
     out_.add(std::move(d));

@@ -64,7 +64,11 @@ std::optional<Engine> make_engine(const EngineSettings& e, Diagnostics& out) {
       .vacuum_isp_s = e.vacuum_isp_s.value_or(0.0),
       .flow_rate_table = std::move(*flow),
       .exit_area_m2 = rocket ? e.exit_area_m2 : 0.0,
+      .incidence_pitch_rad = e.incidence_pitch_rad,
+      .incidence_yaw_rad = e.incidence_yaw_rad,
       .direction_B = thrust_direction_B(e.incidence_pitch_rad, e.incidence_yaw_rad),
+      .gimbal_point_R_m = e.gimbal_point_R_m,
+      .trims = e.trims,
   };
 }
 
@@ -92,31 +96,57 @@ std::optional<PropulsionModel> make_propulsion(const PropulsionSettings& setting
   return model;
 }
 
+double throttle_setting(const PropulsionModel& model, const VariableValues& values) {
+  return model.throttle_table.empty() ? model.throttle : model.throttle_table.evaluate(values);
+}
+
+EngineOutput evaluate_engine(const Engine& engine, const VariableValues& values, double eta, double pressure_Pa,
+                             double temperature_K) {
+  EngineOutput out;
+  if (engine.kind == EngineKind::rocket) {
+    out.vacuum_thrust_N =
+        eta * (engine.vacuum_thrust_table.empty() ? engine.vacuum_thrust_N : engine.vacuum_thrust_table.evaluate(values));
+    out.back_pressure_N = engine.exit_area_m2 * pressure_Pa;
+    out.thrust_N = out.vacuum_thrust_N - out.back_pressure_N;  // Eq. V-6
+    out.weight_flow_N_s = engine.flow_rate_table.empty()
+                              ? out.vacuum_thrust_N / engine.vacuum_isp_s  // Eq. V-8 (the weight flow: Isp in s)
+                              : eta * engine.flow_rate_table.evaluate(values);
+  } else {
+    const double delta = pressure_Pa / kJetReferencePressure_Pa;
+    const double theta = temperature_K / kJetReferenceTemperature_K;
+    out.thrust_N = delta * eta * engine.vacuum_thrust_table.evaluate(values);                            // Eqs. V-10, V-11
+    out.weight_flow_N_s = delta * std::sqrt(theta) * eta * engine.flow_rate_table.evaluate(values);  // Eq. V-12
+  }
+  return out;
+}
+
+EngineAngles engine_angles(const Engine& engine, const GimbalTrim& trim) {
+  if (!engine.trims) return {engine.incidence_pitch_rad, engine.incidence_yaw_rad};
+  return {trim.pitch_rad.value_or(engine.incidence_pitch_rad), trim.yaw_rad.value_or(engine.incidence_yaw_rad)};
+}
+
+Vec3 engine_direction_B(const Engine& engine, const GimbalTrim& trim) {
+  if (!engine.trims || (!trim.pitch_rad && !trim.yaw_rad)) return engine.direction_B;
+  const EngineAngles angles = engine_angles(engine, trim);
+  return thrust_direction_B(angles.pitch_rad, angles.yaw_rad);
+}
+
 PropulsionOutput evaluate_propulsion(const PropulsionModel& model, const VariableValues& values, double pressure_Pa,
-                                     double temperature_K) {
+                                     double temperature_K, const GimbalTrim& trim) {
+  return evaluate_propulsion_at(model, throttle_setting(model, values), values, pressure_Pa, temperature_K, trim);
+}
+
+PropulsionOutput evaluate_propulsion_at(const PropulsionModel& model, double eta, const VariableValues& values,
+                                        double pressure_Pa, double temperature_K, const GimbalTrim& trim) {
   PropulsionOutput out;
-  out.throttle = model.throttle_table.empty() ? model.throttle : model.throttle_table.evaluate(values);
-  const double eta = out.throttle;
-  const double delta = pressure_Pa / kJetReferencePressure_Pa;
-  const double theta = temperature_K / kJetReferenceTemperature_K;
+  out.throttle = eta;
   for (const Engine& engine : model.engines) {
-    double thrust_N = 0.0;
-    if (engine.kind == EngineKind::rocket) {
-      const double vacuum_N =
-          eta * (engine.vacuum_thrust_table.empty() ? engine.vacuum_thrust_N : engine.vacuum_thrust_table.evaluate(values));
-      const double back_pressure_N = engine.exit_area_m2 * pressure_Pa;
-      thrust_N = vacuum_N - back_pressure_N;  // Eq. V-6
-      out.vacuum_thrust_N += vacuum_N;
-      out.pressure_thrust_loss_N += back_pressure_N;
-      out.weight_flow_N_s += engine.flow_rate_table.empty()
-                                 ? vacuum_N / engine.vacuum_isp_s  // Eq. V-8 (the weight flow: Isp in s)
-                                 : eta * engine.flow_rate_table.evaluate(values);
-    } else {
-      thrust_N = delta * eta * engine.vacuum_thrust_table.evaluate(values);                            // Eqs. V-10, V-11
-      out.weight_flow_N_s += delta * std::sqrt(theta) * eta * engine.flow_rate_table.evaluate(values);  // Eq. V-12
-    }
-    out.thrust_N += thrust_N;
-    out.force_B_N += thrust_N * engine.direction_B;  // Eq. V-13
+    const EngineOutput e = evaluate_engine(engine, values, out.throttle, pressure_Pa, temperature_K);
+    out.thrust_N += e.thrust_N;
+    out.vacuum_thrust_N += e.vacuum_thrust_N;
+    out.pressure_thrust_loss_N += e.back_pressure_N;
+    out.weight_flow_N_s += e.weight_flow_N_s;
+    out.force_B_N += e.thrust_N * engine_direction_B(engine, trim);  // Eq. V-13
   }
   return out;
 }

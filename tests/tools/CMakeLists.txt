@@ -42,6 +42,14 @@ openpost_output_file_test(run_example_summary ${run_dir}/example/summary.json
   "\"status\": \"done\",\n  \"reason\": \"final event 100 at t = 30 s\"")
 set_tests_properties(app.run_example PROPERTIES FIXTURES_SETUP run_example)
 set_tests_properties(app.run_example_trajectory app.run_example_summary PROPERTIES FIXTURES_REQUIRED run_example)
+# The vehicle examples run from the command line to their final event (their physics is checked
+# in tests/unit/sim/examples_test.cpp).
+openpost_cli_test(run_example_delta3_ascent 0 "final event 7 at t = 1343.8" run
+  ${PROJECT_SOURCE_DIR}/examples/delta3_ascent.deck -o ${run_dir}/delta3_ascent)
+openpost_cli_test(run_example_shuttle_entry 0 "final event 2 at t = 2247.5" run
+  ${PROJECT_SOURCE_DIR}/examples/shuttle_entry.deck -o ${run_dir}/shuttle_entry)
+openpost_cli_test(run_example_jet_cruise 0 "final event 2 at t = 7200 s" run
+  ${PROJECT_SOURCE_DIR}/examples/jet_cruise.deck -o ${run_dir}/jet_cruise)
 set(run_decks ${PROJECT_SOURCE_DIR}/tests/decks/run)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)

@@ -5,6 +5,7 @@ openpost_add_unit_tests(input
   deck_corpus_test.cpp
   deck_reader_test.cpp
   environment_settings_test.cpp
+  heating_check_test.cpp
 )
 target_compile_definitions(openpost_input_tests PRIVATE
   OPENPOST_TEST_DECKS_DIR="${PROJECT_SOURCE_DIR}/tests/decks"

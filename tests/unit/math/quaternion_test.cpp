@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "openpost/math/frames.hpp"
@@ -100,6 +101,29 @@ TEST(Quaternion, IntegratedConstantRateTurnsByRateTimesTime) {
     q = add(add(add(add(q, k1, dt / 6.0), k2, dt / 3.0), k3, dt / 3.0), k4, dt / 6.0);
   }
   EXPECT_LT(max_abs_diff(make_C_BL(q), elementary_rotation(Axis::z, 0.6)), 1e-12);
+}
+
+TEST(Quaternion, IntegrationKeepsTheNormOfATumblingBody) {
+  // Rate steering integrates Eq. III-3 without renormalising the state: the rate is orthogonal to
+  // q, so |q| drifts only by the integrator's error. A tumble with rates varying in all three axes
+  // (|w| up to 0.5 rad/s), RK4 at dt = 0.01 s for 200 s: the drift stays below 1e-10.
+  Quaternion q = quaternion_from_inertial_euler({0.3, -0.2, 1.1});
+  const auto add = [](const Quaternion& a, const Quaternion& d, double s) {
+    return Quaternion{a.e0 + s * d.e0, a.e1 + s * d.e1, a.e2 + s * d.e2, a.e3 + s * d.e3};
+  };
+  const auto omega = [](double t) { return Vec3(0.3 * std::sin(0.7 * t), 0.2 + 0.1 * std::cos(0.3 * t), -0.25 * std::sin(0.2 * t + 1.0)); };
+  const double dt = 0.01;
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = i * dt;
+    const Quaternion k1 = quaternion_rate(q, omega(t));
+    const Quaternion k2 = quaternion_rate(add(q, k1, 0.5 * dt), omega(t + 0.5 * dt));
+    const Quaternion k3 = quaternion_rate(add(q, k2, 0.5 * dt), omega(t + 0.5 * dt));
+    const Quaternion k4 = quaternion_rate(add(q, k3, dt), omega(t + dt));
+    q = add(add(add(add(q, k1, dt / 6.0), k2, dt / 3.0), k3, dt / 3.0), k4, dt / 6.0);
+    worst = std::max(worst, std::abs(norm(q) - 1.0));
+  }
+  EXPECT_LT(worst, 1e-10);
 }
 
 TEST(Quaternion, AerodynamicInitialisationReproducesTheMatrixChain) {

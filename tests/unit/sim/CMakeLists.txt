@@ -9,7 +9,19 @@ openpost_add_unit_tests(sim
   propulsion_test.cpp
   # steering laws flown: angular, separate channels, carried terms, rate steering (docs/steering.md)
   steering_test.cpp
+  # generalized acceleration steering flown: AZB by alpha, ASM by the throttle, failures
+  acceleration_steering_test.cpp
+  # rate steering options 2 to 9 against the equivalent angular steering
+  rate_options_test.cpp
   # aeroheating flown: heat rate, heat load against a quadrature, carry-over, English units
   heating_test.cpp
+  # static trim flown: the gimbal against the closed form as the c.g. moves, the limit, deck checks
+  trim_test.cpp
+  # the vehicle examples of examples/: the ascent's masses and loss budget, the entry's crossrange
+  examples_test.cpp
 )
 target_link_libraries(openpost_sim_tests PRIVATE fmt::fmt)
+target_compile_definitions(openpost_sim_tests PRIVATE
+  OPENPOST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples"
+  OPENPOST_REFDATA_DIR="${OPENPOST_REFDATA_DIR}"
+  OPENPOST_REQUIRE_REFDATA=$<BOOL:${OPENPOST_REQUIRE_REFDATA}>)

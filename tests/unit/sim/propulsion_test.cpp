@@ -133,15 +133,19 @@ $TABLE NAME = 'WJ', ARGS = 'MACH', X = 0.0, 1.0, F = 8.0, 10.0 $END
   EXPECT_NEAR(at_event(result, 0, "WDOT"), -delta * std::sqrt(theta) * (8.0 + 2.0 * mach), 1e-12);
 }
 
-TEST(Propulsion, AnIncompleteEngineStopsThePhaseWithItsCause) {
-  const FlightResult result = fly_text("$GENDAT" + kFreeSpace + R"(
+TEST(Propulsion, AnIncompleteEngineIsADeckErrorAtItsData) {
+  // Engine 1 has a vacuum thrust but neither Isp nor flow table: the deck reader refuses it,
+  // placed at the engine's data (line 6 of the deck: WGTSG and TVAC), before anything is flown.
+  Diagnostics d;
+  EXPECT_FALSE(input::read_deck_text("$GENDAT" + kFreeSpace + R"(
   WGTSG = 10000.0, TVAC = 2000.0, FESN = 2 $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END
-)");
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  ASSERT_TRUE(result.failure.has_value());
-  EXPECT_NE(result.failure->message.find("engine 1 (rocket) is on but has no vacuum specific impulse"), std::string::npos)
-      << result.failure->message;
+)", "engine.deck", d).has_value());
+  ASSERT_EQ(d.items().size(), 1u);
+  EXPECT_EQ(d.items()[0].id, "PROPULSION_ENGINE_DATA_MISSING");
+  EXPECT_EQ(d.items()[0].loc.line, 6u);
+  EXPECT_NE(d.items()[0].message.find("engine 1 (rocket) is on but has no vacuum specific impulse"), std::string::npos)
+      << d.items()[0].message;
 }
 
 }  // namespace

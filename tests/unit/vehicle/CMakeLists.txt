@@ -6,4 +6,6 @@ openpost_add_unit_tests(vehicle
   propulsion_test.cpp
   # aerodynamic heating (manual Eqs. V-23 to V-39)
   heating_test.cpp
+  # static trim (manual Eqs. VI-18 to VI-26)
+  trim_test.cpp
 )

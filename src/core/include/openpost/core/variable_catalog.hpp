@@ -11,6 +11,7 @@
 #include "openpost/core/catalog/heating_variables.hpp"
 #include "openpost/core/catalog/propulsion_variables.hpp"
 #include "openpost/core/catalog/steering_variables.hpp"
+#include "openpost/core/catalog/trim_variables.hpp"
 #include "openpost/core/variable_info.hpp"
 
 namespace openpost::catalog {
@@ -145,7 +146,8 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
 
 // The whole dictionary: the base rows above, then each vehicle model's own (catalog/*.hpp).
 inline constexpr auto kVariables =
-    concat_arrays(kBaseVariables, kPropulsionVariables, kSteeringVariables, kHeatingVariables);
+    concat_arrays(kBaseVariables, kPropulsionVariables, kSteeringVariables, kHeatingVariables,
+                  kTrimVariables);
 
 // Other spellings of a name: POST's own symbol where DECK.md's binding vocabulary differs.
 struct VariableAlias {

@@ -1,8 +1,9 @@
 #pragma once
 // The equations of motion (manual Eqs. VI-2, VI-3) as one pure function of (t, x) and the phase's
 // FlightModel, assembled in a fixed order (STYLE.md P3):
-//   planet position -> velocities -> atmosphere and winds -> air data -> attitude
-//   -> aerodynamic forces -> gravity -> sensed acceleration -> hold-down -> user integrands.
+//   planet position -> velocities -> atmosphere and winds -> air data -> mass -> gravity
+//   -> forces (attitude, trim, aerodynamics, propulsion, sensed acceleration; force_stage.hpp)
+//   -> heating -> hold-down -> body rates -> velocity losses -> user integrands.
 // Every variable it computes on the way is written to `values`, so what is printed, what event
 // criteria see and what was integrated come from the same evaluation.
 

@@ -12,6 +12,7 @@
 #include "openpost/atmosphere/wind.hpp"
 #include "openpost/core/linear_algebra.hpp"
 #include "openpost/core/variables.hpp"
+#include "openpost/guidance/acceleration_steering.hpp"
 #include "openpost/guidance/steering.hpp"
 #include "openpost/planet/gravity_field.hpp"
 #include "openpost/planet/planet_constants.hpp"
@@ -19,6 +20,7 @@
 #include "openpost/vehicle/aerodynamics.hpp"
 #include "openpost/vehicle/heating.hpp"
 #include "openpost/vehicle/propulsion.hpp"
+#include "openpost/vehicle/trim.hpp"
 
 namespace openpost::dynamics {
 
@@ -44,7 +46,10 @@ struct FlightModel {
   VariableId wind_argument{};  // the variable the wind tables take (ALTITO unless they name one)
   vehicle::AerodynamicsModel aerodynamics;
   vehicle::HeatingModel heating;  // aeroheating (Eqs. V-23 to V-39); HEATOP = NONE by default
+  vehicle::TrimModel trim;        // static trim (Eqs. VI-18 to VI-26); TRIM = NONE by default
   guidance::Steering steering;  // the attitude (Eqs. V-40 to V-65): constant ALPHA BETA BNKANG by default
+  // Generalized acceleration steering (Eqs. V-66 to V-68): controls solved for each evaluation; count 0: off.
+  guidance::AccelerationSteering acceleration_steering;
   Mat3 C_LI = Mat3::Identity();  // inertial to launch frame, [IL] (Eq. III-2), fixed at event 1
   vehicle::PropulsionModel propulsion;  // the engines on in the phase
   double propellant_loaded_N = 0.0;     // W_P (WPROPI): WPROP = W_P - W_PC, Eq. V-3

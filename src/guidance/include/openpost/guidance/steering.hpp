@@ -26,11 +26,16 @@ struct AngularSteering {
   std::array<ChannelLaw, 3> channels;
 };
 
-// Rate steering, option 1 of the manual's nine: the body rates (omega_x, omega_y, omega_z) of the
-// body relative to the inertial frame, in body axes, each a cubic polynomial (Eq. V-45; rad/s
-// per unit of the argument^i).
+// Rate steering: the body rates (omega_x, omega_y, omega_z) of the body relative to the inertial
+// frame, in body axes, drive the quaternion. Option 1 of the manual's nine gives them as cubic
+// polynomials (Eq. V-45; rad/s per unit of the argument^i); options 2 to 8 give three of the six
+// rates (omega_x, omega_y, omega_z, alpha_dot, beta_dot, bank_dot) and option 9 the relative Euler
+// angle rates (yaw, pitch, roll), the others following from the kinematics (Eqs. V-46 to V-61,
+// rate_kinematics.hpp).
 struct RateSteering {
-  std::array<PolynomialLaw, 3> body_rates;
+  std::size_t option = 1;                    // 1 to 9
+  std::array<PolynomialLaw, 3> body_rates;   // those the option gives
+  std::array<PolynomialLaw, 3> angle_rates;  // alpha, beta, bank (2 to 8); yaw, pitch, roll (9)
 };
 
 using Steering = std::variant<AngularSteering, RateSteering>;
@@ -50,7 +55,9 @@ struct ReferenceFrames {
 // III-6).
 [[nodiscard]] Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames);
 
-// The commanded body rates of rate steering at `values` (rad/s, body axes).
+// The body rates and the angle rates of rate steering's polynomials at `values` (rad/s, in
+// their orders; those the option does not take are 0).
 [[nodiscard]] Vec3 commanded_body_rates(const RateSteering& steering, const VariableValues& values);
+[[nodiscard]] Vec3 commanded_angle_rates(const RateSteering& steering, const VariableValues& values);
 
 }  // namespace openpost::guidance

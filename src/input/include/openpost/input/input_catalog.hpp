@@ -12,6 +12,7 @@
 #include "openpost/input/catalog/heating_inputs.hpp"
 #include "openpost/input/catalog/propulsion_inputs.hpp"
 #include "openpost/input/catalog/steering_inputs.hpp"
+#include "openpost/input/catalog/trim_inputs.hpp"
 #include "openpost/input/input_spec.hpp"
 
 namespace openpost::input::catalog {
@@ -224,6 +225,6 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
 });
 
 // Every input: the base rows above, then each vehicle model's own.
-inline constexpr auto kInputs = concat_arrays(kBaseInputs, kPropulsionInputs, kSteeringInputs, kHeatingInputs);
+inline constexpr auto kInputs = concat_arrays(kBaseInputs, kPropulsionInputs, kSteeringInputs, kHeatingInputs, kTrimInputs);
 
 }  // namespace openpost::input::catalog

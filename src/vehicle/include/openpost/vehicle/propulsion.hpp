@@ -55,6 +55,10 @@ struct EngineSettings {
   std::optional<math::TableSpec> corrected_flow_table;
   double incidence_pitch_rad = 0.0;  // i_p
   double incidence_yaw_rad = 0.0;    // i_y
+  // static trim (docs/trim.md): the gimbal point in the body reference frame R (x aft, y right,
+  // z up), and whether the trim sets this engine's gimbal angles (ENGTRM)
+  Vec3 gimbal_point_R_m = Vec3::Zero();
+  bool trims = false;
 };
 
 struct PropulsionSettings {
@@ -72,7 +76,18 @@ struct Engine {
   double vacuum_isp_s = 0.0;           // rocket, when the flow table is empty
   CoefficientSum flow_rate_table;      // rocket WDOTT; jet: corrected weight flow
   double exit_area_m2 = 0.0;
-  Vec3 direction_B = Vec3::UnitX();    // the unit thrust direction of Eq. V-13
+  double incidence_pitch_rad = 0.0;    // the deck's i_p, i_y (ENGIP, ENGIY)
+  double incidence_yaw_rad = 0.0;
+  Vec3 direction_B = Vec3::UnitX();    // the unit thrust direction of Eq. V-13 at those angles
+  Vec3 gimbal_point_R_m = Vec3::Zero();  // static trim: where the thrust acts, frame R
+  bool trims = false;                    // static trim sets its gimbal angles
+};
+
+// The gimbal angles static trim gives the trimming engines (Eqs. VI-21, VI-25); a plane it does
+// not trim keeps each engine's own incidence.
+struct GimbalTrim {
+  std::optional<double> pitch_rad;
+  std::optional<double> yaw_rad;
 };
 
 struct PropulsionModel {
@@ -97,9 +112,35 @@ struct PropulsionOutput {
 };
 
 // The thrust and flow at the ambient `pressure_Pa` and `temperature_K`, the tables read from
-// `values` (their argument variables are set by the caller).
+// `values` (their argument variables are set by the caller), the trimming engines at `trim`.
 [[nodiscard]] PropulsionOutput evaluate_propulsion(const PropulsionModel& model, const VariableValues& values,
-                                                   double pressure_Pa, double temperature_K);
+                                                   double pressure_Pa, double temperature_K,
+                                                   const GimbalTrim& trim = {});
+// The same at the throttle `eta` instead of ETA or ETAT: generalized acceleration steering solves
+// for it (docs/steering.md).
+[[nodiscard]] PropulsionOutput evaluate_propulsion_at(const PropulsionModel& model, double eta,
+                                                      const VariableValues& values, double pressure_Pa,
+                                                      double temperature_K, const GimbalTrim& trim = {});
+
+// One engine's share of evaluate_propulsion, at the throttle `eta` (throttle_setting).
+struct EngineOutput {
+  double thrust_N = 0.0;          // T_i
+  double vacuum_thrust_N = 0.0;   // eta T_vac,i (rockets)
+  double back_pressure_N = 0.0;   // A_E,i p (rockets)
+  double weight_flow_N_s = 0.0;
+};
+[[nodiscard]] double throttle_setting(const PropulsionModel& model, const VariableValues& values);
+[[nodiscard]] EngineOutput evaluate_engine(const Engine& engine, const VariableValues& values, double eta,
+                                           double pressure_Pa, double temperature_K);
+
+// The incidence angles of `engine`: the trim's where it trims, else its own.
+struct EngineAngles {
+  double pitch_rad = 0.0;
+  double yaw_rad = 0.0;
+};
+[[nodiscard]] EngineAngles engine_angles(const Engine& engine, const GimbalTrim& trim);
+// The unit thrust direction of `engine` at those angles (Eq. V-13).
+[[nodiscard]] Vec3 engine_direction_B(const Engine& engine, const GimbalTrim& trim);
 
 // Eq. V-13's direction from the incidence angles: (cos i_y cos i_p, sin i_y, cos i_y sin i_p).
 // A positive pitch incidence turns the thrust towards +z_B (down: for an engine aft of the centre

@@ -22,6 +22,14 @@ inline constexpr std::array kSteeringVariables = std::to_array<VariableInfo>({
      "inertial body rate about the body y (pitch) axis: the commanded rate under rate steering, 0 under angular steering"},
     {"YAWBD", Dimension::angular_rate, "attitude",
      "inertial body rate about the body z (yaw) axis: the commanded rate under rate steering, 0 under angular steering"},
+    {"GAERR1", Dimension::dimensionless, "attitude",
+     "generalized acceleration steering: residual of equation 1, (GAVAR(1) - GAVAL(1)) / GATOL(1); |GAERR1| <= 1 when met, 0 without it (OpenPOST name)"},
+    {"GAERR2", Dimension::dimensionless, "attitude",
+     "generalized acceleration steering: residual of equation 2 over its tolerance GATOL(2) (OpenPOST name)"},
+    {"GAERR3", Dimension::dimensionless, "attitude",
+     "generalized acceleration steering: residual of equation 3 over its tolerance GATOL(3) (OpenPOST name)"},
+    {"GAITN", Dimension::dimensionless, "attitude",
+     "generalized acceleration steering: Newton iterations of the last evaluation, 0 when the nominal controls meet the equations (OpenPOST name)"},
 });
 
 }  // namespace openpost::catalog

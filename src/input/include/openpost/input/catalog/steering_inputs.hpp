@@ -168,6 +168,48 @@ inline constexpr auto kSteeringInputs = std::to_array<InputSpec>({
         .about("steering", "rate steering: coefficients of the body rate about the body z (yaw) axis, deg/s per (deck unit of WZPCV)^(i-1) (OpenPOST name)"),
     typed_input("WZPCV", V::variable).defaults("'TDURP'")
         .about("steering", "rate steering: the argument of the z (yaw) body-rate polynomial (OpenPOST name)"),
+    typed_input("RATOPT", V::integer).within(1.0, 9.0).defaults("1")
+        .about("steering", "rate steering option (Eqs. V-45 to V-55): 1 body rates WX WY WZ; 2 the aerodynamic angle rates ALPD BETD BNKD; 3 BNKD WY WZ; 4 WX ALPD WZ; 5 WX WY BETD; 6 BNKD ALPD WZ; 7 WX ALPD BETD; 8 BNKD WY BETD; 9 the relative Euler angle rates YAWD PITD ROLD (OpenPOST name)"),
+    real_input("ALPDPC", D::angular_rate).array(4)
+        .about("steering", "rate steering (RATOPT): coefficients of the angle of attack rate polynomial, deg/s per (deck unit of ALPDPCV)^(i-1) (OpenPOST name)"),
+    typed_input("ALPDPCV", V::variable).defaults("'TDURP'")
+        .about("steering", "rate steering (RATOPT): the argument of the angle of attack rate polynomial (OpenPOST name)"),
+    real_input("BETDPC", D::angular_rate).array(4)
+        .about("steering", "rate steering (RATOPT): coefficients of the sideslip angle rate polynomial, deg/s per (deck unit of BETDPCV)^(i-1) (OpenPOST name)"),
+    typed_input("BETDPCV", V::variable).defaults("'TDURP'")
+        .about("steering", "rate steering (RATOPT): the argument of the sideslip angle rate polynomial (OpenPOST name)"),
+    real_input("BNKDPC", D::angular_rate).array(4)
+        .about("steering", "rate steering (RATOPT): coefficients of the bank angle rate polynomial, deg/s per (deck unit of BNKDPCV)^(i-1) (OpenPOST name)"),
+    typed_input("BNKDPCV", V::variable).defaults("'TDURP'")
+        .about("steering", "rate steering (RATOPT): the argument of the bank angle rate polynomial (OpenPOST name)"),
+    real_input("YAWDPC", D::angular_rate).array(4)
+        .about("steering", "rate steering (RATOPT): coefficients of the relative yaw angle rate polynomial, deg/s per (deck unit of YAWDPCV)^(i-1) (OpenPOST name)"),
+    typed_input("YAWDPCV", V::variable).defaults("'TDURP'")
+        .about("steering", "rate steering (RATOPT): the argument of the relative yaw angle rate polynomial (OpenPOST name)"),
+    real_input("PITDPC", D::angular_rate).array(4)
+        .about("steering", "rate steering (RATOPT): coefficients of the relative pitch angle rate polynomial, deg/s per (deck unit of PITDPCV)^(i-1) (OpenPOST name)"),
+    typed_input("PITDPCV", V::variable).defaults("'TDURP'")
+        .about("steering", "rate steering (RATOPT): the argument of the relative pitch angle rate polynomial (OpenPOST name)"),
+    real_input("ROLDPC", D::angular_rate).array(4)
+        .about("steering", "rate steering (RATOPT): coefficients of the relative roll angle rate polynomial, deg/s per (deck unit of ROLDPCV)^(i-1) (OpenPOST name)"),
+    typed_input("ROLDPCV", V::variable).defaults("'TDURP'")
+        .about("steering", "rate steering (RATOPT): the argument of the relative roll angle rate polynomial (OpenPOST name)"),
+    typed_input("GASTR", V::logical).defaults(".FALSE.")
+        .about("steering", "generalized acceleration steering (Eqs. V-66 to V-68): solve each step for the controls GACTL that meet GAVAR(i) = GAVAL(i) (OpenPOST name)"),
+    typed_input("GACTL", V::variable).array(3)
+        .about("steering", "generalized acceleration steering: the controls, angles of the phase's STEER set (ALPHA BETA BNKANG, ROLI YAWI PITI or YAWR PITR ROLR) or the throttle ETA; their laws give the first guess (OpenPOST name)"),
+    typed_input("GAVAR", V::variable).array(3)
+        .about("steering", "generalized acceleration steering: the dependent variables y of the equations y - y_d = 0, computed from the forces (AXB AYB AZB ASM LIFT ...), as many as controls (OpenPOST name)"),
+    real_input("GAVAL").array(3).dimension_of("GAVAR")
+        .about("steering", "generalized acceleration steering: the desired values y_d of GAVAR(i) (OpenPOST name)"),
+    real_input("GATOL").array(3).dimension_of("GAVAR").above(0.0)
+        .about("steering", "generalized acceleration steering: equation i is met when |GAVAR(i) - GAVAL(i)| <= GATOL(i) (default 1e-6 in the deck unit of GAVAR(i)) (OpenPOST name)"),
+    typed_input("GAITER", V::integer).at_least(1.0).defaults("20")
+        .about("steering", "generalized acceleration steering: the most Newton iterations per evaluation (OpenPOST name)"),
+    real_input("GAMIN").array(3).dimension_of("GACTL")
+        .about("steering", "generalized acceleration steering: lower bound of control GACTL(i) (default: none for an angle, 0 for ETA) (OpenPOST name)"),
+    real_input("GAMAX").array(3).dimension_of("GACTL")
+        .about("steering", "generalized acceleration steering: upper bound of control GACTL(i) (default: none for an angle, 1 for ETA) (OpenPOST name)"),
 });
 
 }  // namespace openpost::input::catalog

@@ -1,18 +1,20 @@
-#include "heating_setup.hpp"
+#include "openpost/input/heating_settings.hpp"
 
 #include <array>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "deck_builder.hpp"
+#include "openpost/input/deck_tables.hpp"
 #include "openpost/input/schema.hpp"
 
-namespace openpost::sim {
+namespace openpost::input {
 namespace {
 
-using input::input_id;
-
-vehicle::HeatRateOption option_of(const input::InputSet& inputs) {
+vehicle::HeatRateOption option_of(const InputSet& inputs) {
   const std::string name = inputs.text(input_id("HEATOP")).value_or("NONE");
   for (vehicle::HeatRateOption option :
        {vehicle::HeatRateOption::chapman, vehicle::HeatRateOption::table, vehicle::HeatRateOption::modified_chapman,
@@ -21,29 +23,16 @@ vehicle::HeatRateOption option_of(const input::InputSet& inputs) {
   return vehicle::HeatRateOption::none;
 }
 
-// The tables array input `name` (HEATT(1..8), HFACT(1..8)) names, skipping unset and '' elements.
-std::vector<math::TableSpec> tables_named(const input::Deck& deck, const input::InputSet& inputs, input::InputId id) {
-  std::vector<math::TableSpec> specs;
-  const input::InputValue* value = inputs.find(id);
-  if (!value) return specs;
-  for (std::size_t e = 1; e <= value->elements.size(); ++e) {
-    const std::optional<std::string> table = inputs.text(id, e);
-    if (!table || table->empty()) continue;
-    if (const input::DeckTable* found = deck.find_table(*table)) specs.push_back(found->spec);
-  }
-  return specs;
-}
-
-std::array<double, vehicle::kHeatingPanelCount> panel_values(const input::InputSet& inputs, input::InputId id) {
+std::array<double, vehicle::kHeatingPanelCount> panel_values(const InputSet& inputs, InputId id) {
   std::array<double, vehicle::kHeatingPanelCount> values{};
   for (std::size_t i = 0; i < values.size(); ++i) values[i] = inputs.real(id, i + 1).value_or(0.0);
   return values;
 }
 
+
 }  // namespace
 
-std::optional<vehicle::HeatingModel> heating(const input::Deck& deck, const input::InputSet& inputs,
-                                             Diagnostics& out) {
+vehicle::HeatingSettings heating_settings(const Deck& deck, const InputSet& inputs) {
   vehicle::HeatingSettings settings;
   settings.option = option_of(inputs);
   settings.nose_radius_m = inputs.real(input_id("RNOSE")).value_or(settings.nose_radius_m);
@@ -54,7 +43,21 @@ std::optional<vehicle::HeatingModel> heating(const input::Deck& deck, const inpu
   settings.panel_heat_ratios = panel_values(inputs, input_id("HRATIO"));
   settings.panel_unit_weights_N_m2 = panel_values(inputs, input_id("PANWA"));
   settings.panel_areas_m2 = panel_values(inputs, input_id("PANA"));
-  return vehicle::make_heating(settings, out);
+  return settings;
 }
 
-}  // namespace openpost::sim
+void check_heating(const Deck& deck, Diagnostics& out) {
+  for (const Phase& p : deck.phases) {
+    if (!sets_input_in(p, {"heating"})) continue;
+    Diagnostics found;
+    (void)vehicle::make_heating(heating_settings(deck, p.inputs), found);
+    const InputValue* option = p.inputs.find(input_id("HEATOP"));
+    for (Diagnostic d : found.items()) {
+      if (d.loc.line == 0) d.loc = option ? option->loc : p.loc;  // table problems carry the table's place
+      d.key_path = fmt::format("{} / {}", phase_label(p), d.key_path.empty() ? "HEATOP" : d.key_path);
+      out.add(std::move(d));
+    }
+  }
+}
+
+}  // namespace openpost::input
