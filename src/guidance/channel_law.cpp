@@ -3,23 +3,11 @@
 namespace openpost::guidance {
 namespace {
 
-template <std::size_t N>
-double table_value(const math::Table<N>& table, const std::vector<VariableId>& arguments, const VariableValues& values,
-                   double multiplier) {
-  typename math::Table<N>::Arguments args;
-  for (std::size_t i = 0; i < N; ++i) args[i] = values[arguments[i]];
-  return table.evaluate(args, multiplier);
-}
-
 struct Commanded {
   const VariableValues& values;
 
   double operator()(const PolynomialLaw& law) const { return law.at(values[law.argument]); }  // Eq. V-62
-  double operator()(const TableLaw& law) const {  // Eq. V-63
-    const double multiplier = law.multiplier_variable ? values[*law.multiplier_variable] : 1.0;
-    return std::visit([&](const auto& table) { return table_value(table, law.arguments, values, multiplier); },
-                      law.table);
-  }
+  double operator()(const TableLaw& law) const { return law.table.evaluate(values); }  // Eq. V-63
   double operator()(const PiecewiseLinearLaw& law) const {  // Eq. V-64
     const double slope = (law.end_angle_rad - law.start_angle_rad) / (law.end_argument - law.start_argument);
     return law.start_angle_rad + slope * (values[law.argument] - law.start_argument);
@@ -33,11 +21,7 @@ struct Commanded {
 
 struct Reads {
   std::vector<VariableId> operator()(const PolynomialLaw& law) const { return {law.argument}; }
-  std::vector<VariableId> operator()(const TableLaw& law) const {
-    std::vector<VariableId> ids = law.arguments;
-    if (law.multiplier_variable) ids.push_back(*law.multiplier_variable);
-    return ids;
-  }
+  std::vector<VariableId> operator()(const TableLaw& law) const { return law.table.reads(); }
   std::vector<VariableId> operator()(const PiecewiseLinearLaw& law) const { return {law.argument}; }
   std::vector<VariableId> operator()(const FeedbackLaw& law) const {
     std::vector<VariableId> ids{law.function};

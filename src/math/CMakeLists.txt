@@ -6,4 +6,5 @@ openpost_add_domain(math
     angle_extraction.cpp
     # tables (STYLE.md P9)
     table.cpp
+    variable_table.cpp
   DEPENDS core)

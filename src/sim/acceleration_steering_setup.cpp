@@ -103,9 +103,7 @@ class Builder {
       c.kind = ControlKind::throttle;
       c.lower = 0.0;
       c.upper = 1.0;
-      if (!model.propulsion.thrusting()) invalid("the throttle ETA needs an engine that is on (NENG, ENGON)");
-      if (model.trim.active())
-        invalid("static trim (TRIM) balances the thrust moments at ETA or ETAT, not at a solved throttle");
+      if (!model.propulsion.thrusting()) invalid("the throttle ETA needs an engine that is on (ENGON)");
     } else if (channel != channels.end()) {
       c.channel = static_cast<std::size_t>(channel - channels.begin());
     } else {

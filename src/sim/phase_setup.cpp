@@ -60,8 +60,7 @@ std::vector<TableRead> table_reads(const dynamics::FlightModel& model) {
   }
   for (const vehicle::CoefficientSum* sum : sums)
     for (const vehicle::CoefficientTable& table : sum->tables()) {
-      for (VariableId v : table.arguments) reads.push_back({&table, v});
-      if (table.multiplier_variable) reads.push_back({&table, *table.multiplier_variable});
+      for (VariableId v : table.reads()) reads.push_back({&table, v});
     }
   return reads;
 }

@@ -252,7 +252,7 @@ class SteeringBuilder {
       if (!computed_before_attitude(v))
         report(make_diagnostic(messages::steering_reads_late_variable, fmt::format("{}TAB = '{}'", c.prefix, *name),
                                variable_info(v).name, number_text(phase_.event_number)));
-    return guidance::TableLaw{std::move(*built), table->arguments, table->multiplier_variable};
+    return guidance::TableLaw{math::VariableTable{std::move(*built), table->arguments, table->multiplier_variable}};
   }
 
   // Eq. V-64: the designated later event gives the criterion and its value y2.

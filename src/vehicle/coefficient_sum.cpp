@@ -13,14 +13,6 @@ namespace openpost::vehicle {
 
 namespace {
 
-template <std::size_t N>
-double evaluate_table(const math::Table<N>& table, const std::vector<VariableId>& arguments,
-                      const VariableValues& values, double multiplier_variable_value) {
-  typename math::Table<N>::Arguments args;
-  for (std::size_t i = 0; i < N; ++i) args[i] = values[arguments[i]];
-  return table.evaluate(args, multiplier_variable_value);
-}
-
 // Problems of the tables of one coefficient, each located at its table's definition.
 class SumReport {
  public:
@@ -107,11 +99,7 @@ std::optional<CoefficientSum> make_coefficient_sum(std::string_view coefficient,
 
 double CoefficientSum::evaluate(const VariableValues& values) const {
   double sum = 0.0;  // Eqs. V-15, V-16
-  for (const CoefficientTable& entry : tables_) {
-    const double multiplier = entry.multiplier_variable ? values[*entry.multiplier_variable] : 1.0;
-    sum += std::visit(
-        [&](const auto& table) { return evaluate_table(table, entry.arguments, values, multiplier); }, entry.table);
-  }
+  for (const CoefficientTable& entry : tables_) sum += entry.evaluate(values);
   return sum;
 }
 

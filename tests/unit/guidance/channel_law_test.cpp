@@ -31,9 +31,9 @@ TEST(TableLaw, InterpolatesItsTableTimesTheMultiplier) {
   VariableValues values;
   values[variable_id("MACH")] = 3.5;
   values[variable_id("DYNP")] = 0.5;
-  const TableLaw law{.table = math::Table1D::from_spec(spec),
-                     .arguments = {variable_id("MACH")},
-                     .multiplier_variable = variable_id("DYNP")};
+  const TableLaw law{.table = math::VariableTable{.table = math::Table1D::from_spec(spec),
+                                                 .arguments = {variable_id("MACH")},
+                                                 .multiplier_variable = variable_id("DYNP")}};
   EXPECT_NEAR(commanded_angle(law, values), 0.25, 1e-16);
   EXPECT_EQ(variables_read(law).size(), 2u);
 }

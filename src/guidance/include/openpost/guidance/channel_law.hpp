@@ -12,7 +12,7 @@
 
 #include "openpost/core/variable_values.hpp"
 #include "openpost/core/variables.hpp"
-#include "openpost/math/table.hpp"
+#include "openpost/math/variable_table.hpp"
 
 namespace openpost::guidance {
 
@@ -30,9 +30,7 @@ struct PolynomialLaw {
 // Eq. V-63: theta = table(arguments) x MULT (the table's constant, times the multiplier
 // variable's value when it names one).
 struct TableLaw {
-  math::AnyTable table;
-  std::vector<VariableId> arguments;  // in table order
-  std::optional<VariableId> multiplier_variable;
+  math::VariableTable table;
 };
 
 // Eq. V-64: theta(y) = c1 + (c2 - c1) / (y2 - y1) (y - y1): from the angle c1 when the phase

@@ -23,6 +23,7 @@
 #include "openpost/core/variable_values.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/math/table.hpp"
+#include "openpost/math/variable_table.hpp"
 
 namespace openpost::vehicle {
 
@@ -31,11 +32,7 @@ inline constexpr std::size_t kMaxCoefficientTables = 8;
 
 // One table of a sum: the table (its MULT constant inside), the variables that are its arguments
 // in table order, and the variable its MULT names, if any.
-struct CoefficientTable {
-  math::AnyTable table;
-  std::vector<VariableId> arguments;
-  std::optional<VariableId> multiplier_variable;
-};
+using CoefficientTable = math::VariableTable;
 
 class CoefficientSum;
 
