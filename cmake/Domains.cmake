@@ -62,6 +62,16 @@ function(openpost_add_domain domain)
   target_link_libraries(openpost_${domain} ${scope} ${dep_targets} ${ARG_LIBS})
   if(ARG_SOURCES)
     target_link_libraries(openpost_${domain} PRIVATE openpost_warnings)
+    openpost_precompile(openpost_${domain})
+  endif()
+endfunction()
+
+# Precompiles the heavy third-party headers nearly every file includes (Eigen through
+# core/linear_algebra.hpp, fmt), for build time only: each file still includes what it uses.
+option(OPENPOST_PRECOMPILE_HEADERS "Precompile Eigen, fmt (and GoogleTest in tests)" ON)
+function(openpost_precompile target)
+  if(OPENPOST_PRECOMPILE_HEADERS)
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <fmt/format.h> <string> <vector> ${ARGN})
   endif()
 endfunction()
 

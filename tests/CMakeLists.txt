@@ -4,6 +4,7 @@ function(openpost_add_unit_tests domain)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE openpost_${domain} openpost_warnings GTest::gtest_main GTest::gmock)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+  openpost_precompile(${target} <gtest/gtest.h>)
   gtest_discover_tests(${target} TEST_PREFIX "${domain}." DISCOVERY_TIMEOUT 60)
 endfunction()
 

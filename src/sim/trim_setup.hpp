@@ -1,7 +1,7 @@
 #pragma once
 // The static-trim model of a phase, from the trim inputs in force (TRIM, TRIMOD, XCG YCG ZCG,
 // XCGT YCGT ZCGT, XREF YREF ZREF, CMT, CLNT, TRIMLP, TRIMLY, TRIMTL, TRIMIT), checked against the
-// phase's aerodynamics and engines (whose ENGTRM and XENG YENG ZENG propulsion_setup reads):
+// phase's aerodynamics and engines (whose ENGTRM and XENG YENG ZENG input::propulsion_settings reads):
 // docs/trim.md.
 
 #include <optional>
