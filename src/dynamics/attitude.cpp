@@ -16,9 +16,6 @@ namespace {
 
 using namespace variable_groups;
 
-constexpr Triple kInertialEuler{variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
-constexpr Triple kRelativeEuler{variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
-constexpr Triple kAerodynamicAngles{variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
 constexpr Triple kBodyRates{variable_id("ROLBD"), variable_id("PITBD"), variable_id("YAWBD")};
 
 math::Quaternion quaternion_of(std::span<const double> x) {
@@ -32,8 +29,10 @@ void set_angles(VariableValues& values, const Triple& ids, const std::array<doub
 }  // namespace
 
 Mat3 velocity_frame_C_AG(const Vec3& v_G) {
-  const double horizontal = std::hypot(v_G.x(), v_G.y());
-  const double speed = std::hypot(horizontal, v_G.z());
+  // sqrt of the sums of squares, not std::hypot, which costs more than the rest of the matrix: no
+  // overflow is possible at flight speeds.
+  const double horizontal = std::sqrt(v_G.x() * v_G.x() + v_G.y() * v_G.y());
+  const double speed = std::sqrt(horizontal * horizontal + v_G.z() * v_G.z());
   const double cos_az = horizontal > 0.0 ? v_G.x() / horizontal : 1.0;
   const double sin_az = horizontal > 0.0 ? v_G.y() / horizontal : 0.0;
   const double cos_gamma = speed > 0.0 ? horizontal / speed : 1.0;
@@ -45,16 +44,15 @@ Mat3 velocity_frame_C_AG(const Vec3& v_G) {
   return C;
 }
 
-Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI, const Vec3& v_air_G,
-                       VariableValues& values, const SolvedAngles& solved) {
+Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI, const Vec3& v_air_G,
+                           VariableValues& values, const SolvedAngles& solved) {
   const guidance::ReferenceFrames frames{.C_LI = model.C_LI, .C_GI = C_GI, .C_AG = velocity_frame_C_AG(v_air_G)};
-  Mat3 C_BI;
-  std::optional<guidance::AngleSet> steered_set;  // its angles are written as commanded
+  Attitude a;
+  const std::optional<guidance::AngleSet> steered_set = steered_angle_set(model);
   if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
     std::array<double, 3> angles = guidance::commanded_angles(*angular, values);
     for (std::size_t k = 0; k < 3; ++k) angles[k] = solved[k].value_or(angles[k]);
-    C_BI = guidance::attitude_C_BI(angular->set, angles, frames);
-    steered_set = angular->set;
+    a.C_BI = guidance::attitude_C_BI(angular->set, angles, frames);
     const Triple& ids = angular->set == guidance::AngleSet::aerodynamic  ? kAerodynamicAngles
                         : angular->set == guidance::AngleSet::inertial_euler ? kInertialEuler
                                                                             : kRelativeEuler;
@@ -62,15 +60,43 @@ Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, cons
   } else {
     // Rate steering: [LB] from the integrated quaternion (Eq. III-4, normalised on use); its rate
     // comes after the forces (evaluate_body_rates).
-    C_BI = math::make_C_BL(quaternion_of(x)) * model.C_LI;
+    a.C_BI = math::make_C_BL(quaternion_of(x)) * model.C_LI;
   }
-  // The angle sets not steered, from the actual body axes: the aerodynamic angles from [AB] =
-  // [IB][IA]^T, whose first column is the relative wind in body axes (Eqs. V-19, VII-8); the
-  // Euler angles by Eqs. VII-9 and VII-10.
-  if (steered_set != guidance::AngleSet::aerodynamic) {
-    const math::AerodynamicAngles aero = math::aerodynamic_from_C_BA(C_BI * (frames.C_AG * C_GI).transpose());
-    set_angles(values, kAerodynamicAngles, {aero.attack_rad, aero.sideslip_rad, aero.bank_rad});
+  set_body_axes(values, a.C_BI);
+  // The angle of attack's cosine and sine: as commanded, else from the relative wind in body
+  // axes, the first column of [AB] = [IB][IA]^T (Eqs. V-19, VII-8), as in its extraction.
+  if (steered_set == guidance::AngleSet::aerodynamic) {
+    a.attack = {.cos = std::cos(values[kAlpha]), .sin = std::sin(values[kAlpha])};
+  } else {
+    const Vec3 wind_B = a.C_BI * (C_GI.transpose() * frames.C_AG.row(0).transpose());
+    const double n = std::sqrt(wind_B.x() * wind_B.x() + wind_B.z() * wind_B.z());
+    if (n > 0.0) a.attack = {.cos = wind_B.x() / n, .sin = wind_B.z() / n};
   }
+  evaluate_unsteered_attitude(model, a.C_BI, C_GI, frames.C_AG,
+                              AttitudeOutputs{.aerodynamic = model.derivative_needs_aerodynamic_angles,
+                                              .euler = model.derivative_needs_euler_angles},
+                              values);
+  return a;
+}
+
+std::optional<guidance::AngleSet> steered_angle_set(const FlightModel& model) {
+  if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) return angular->set;
+  return std::nullopt;
+}
+
+void evaluate_unsteered_attitude(const FlightModel& model, const Mat3& C_BI, const Mat3& C_GI, const Mat3& C_AG,
+                                 AttitudeOutputs outputs, VariableValues& values) {
+  const std::optional<guidance::AngleSet> steered_set = steered_angle_set(model);
+  if (outputs.aerodynamic) {
+    // [AB] = [IB][IA]^T, whose first column is the relative wind in body axes (Eqs. V-19, VII-8).
+    const Mat3 C_BA = C_BI * (C_AG * C_GI).transpose();
+    if (steered_set != guidance::AngleSet::aerodynamic) {
+      const math::AerodynamicAngles aero = math::aerodynamic_from_C_BA(C_BA);
+      set_angles(values, kAerodynamicAngles, {aero.attack_rad, aero.sideslip_rad, aero.bank_rad});
+    }
+    values[kTotalAlpha] = vehicle::total_angle_of_attack_rad(C_BA.col(0));  // Eq. V-20
+  }
+  if (!outputs.euler) return;
   if (steered_set != guidance::AngleSet::inertial_euler) {
     const math::InertialEulerAngles e = math::inertial_euler_from_C_BL(C_BI * model.C_LI.transpose());
     set_angles(values, kInertialEuler, {e.roll_rad, e.yaw_rad, e.pitch_rad});
@@ -79,8 +105,6 @@ Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, cons
     const math::RelativeEulerAngles e = math::relative_euler_from_C_BG(C_BI * C_GI.transpose());
     set_angles(values, kRelativeEuler, {e.yaw_rad, e.pitch_rad, e.roll_rad});
   }
-  values[kTotalAlpha] = vehicle::total_angle_of_attack_rad(values[kAlpha], values[kBeta]);  // Eq. V-20
-  return C_BI;
 }
 
 void evaluate_body_rates(const FlightModel& model, std::span<const double> x, const BodyRateConditions& c,

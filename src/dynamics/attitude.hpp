@@ -9,19 +9,41 @@
 #include "openpost/core/linear_algebra.hpp"
 #include "openpost/core/variable_values.hpp"
 #include "openpost/dynamics/flight_model.hpp"
+#include "openpost/math/attitude.hpp"
 
 namespace openpost::dynamics {
 
-// C_BI, inertial to body, from the phase's steering at `values` (which hold everything computed
-// before the attitude: time, position, velocities, air data, mass) and, under rate steering, the
-// quaternion of the state x. Writes ALPHA BETA BNKANG ALPTOT and the inertial and relative Euler
-// angles. C_GI is [IG] at the
+// The body axes, and the angle of attack's cosine and sine the aerodynamic forces take.
+struct Attitude {
+  Mat3 C_BI = Mat3::Identity();  // inertial to body, [IB]
+  math::CosSin attack;           // alpha (0 when the relative wind is along y_B or zero)
+};
+
+// The attitude from the phase's steering at `values` (which hold everything computed before the
+// attitude: time, position, velocities, air data, mass) and, under rate steering, the quaternion
+// of the state x. Writes [IB] (IB11 to IB33), the steered set's angles and the other attitude
+// outputs the model's derivative reads (FlightModel::derivative_needs_aerodynamic_angles,
+// derivative_needs_euler_angles); evaluate_auxiliary writes the rest. C_GI is [IG] at the
 // position, v_air_G the atmosphere-relative velocity in the geographic frame. Under angular
 // steering a channel whose angle `solved` holds (generalized acceleration steering) takes it
 // instead of its law's.
 using SolvedAngles = std::array<std::optional<double>, 3>;
-[[nodiscard]] Mat3 evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI,
-                                     const Vec3& v_air_G, VariableValues& values, const SolvedAngles& solved = {});
+[[nodiscard]] Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI,
+                                         const Vec3& v_air_G, VariableValues& values, const SolvedAngles& solved = {});
+
+// The angle set the phase's angular steering commands; none under rate steering.
+[[nodiscard]] std::optional<guidance::AngleSet> steered_angle_set(const FlightModel& model);
+
+// Which attitude outputs not commanded by the steering to compute.
+struct AttitudeOutputs {
+  bool aerodynamic = false;  // ALPHA BETA BNKANG (unless steered) and ALPTOT (Eqs. VII-8, V-20)
+  bool euler = false;        // the inertial (Eq. VII-9) and relative (Eq. VII-10) Euler angles, unless steered
+};
+
+// Those outputs from the body axes C_BI, [IG] at the position (C_GI) and [GA] of the relative
+// wind (C_AG).
+void evaluate_unsteered_attitude(const FlightModel& model, const Mat3& C_BI, const Mat3& C_GI, const Mat3& C_AG,
+                                 AttitudeOutputs outputs, VariableValues& values);
 
 // What the body rates of rate steering options 2 to 9 read of the state and its derivative.
 struct BodyRateConditions {

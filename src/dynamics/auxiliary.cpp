@@ -7,6 +7,7 @@
 #include "openpost/orbit/conic.hpp"
 #include "openpost/orbit/conic_variables.hpp"
 #include "openpost/planet/planet_position.hpp"
+#include "attitude.hpp"
 #include "variable_groups.hpp"
 
 namespace openpost::dynamics {
@@ -33,10 +34,34 @@ void set_heading(VariableValues& values, const Vec3& v_I, const Vec3& u_r, const
 
 }  // namespace
 
-bool is_auxiliary_variable(VariableId variable) {
+namespace {
+
+bool in(const Triple& set, VariableId variable) { return std::ranges::find(set, variable) != set.end(); }
+
+// The attitude outputs evaluate_derivative leaves to evaluate_auxiliary.
+AttitudeOutputs auxiliary_attitude(const FlightModel& model) {
+  return {.aerodynamic = !model.derivative_needs_aerodynamic_angles, .euler = !model.derivative_needs_euler_angles};
+}
+
+}  // namespace
+
+bool is_unsteered_aerodynamic_angle(const FlightModel& model, VariableId variable) {
+  return variable == kTotalAlpha ||
+         (in(kAerodynamicAngles, variable) && steered_angle_set(model) != guidance::AngleSet::aerodynamic);
+}
+
+bool is_unsteered_euler_angle(const FlightModel& model, VariableId variable) {
+  const std::optional<guidance::AngleSet> steered = steered_angle_set(model);
+  return (in(kInertialEuler, variable) && steered != guidance::AngleSet::inertial_euler) ||
+         (in(kRelativeEuler, variable) && steered != guidance::AngleSet::relative_euler);
+}
+
+bool is_auxiliary_variable(const FlightModel& model, VariableId variable) {
   const std::string_view category = variable_info(variable).category;
-  return category == "orbit" || category == "range" ||
-         std::find(kAuxiliaryAngles.begin(), kAuxiliaryAngles.end(), variable) != kAuxiliaryAngles.end();
+  const AttitudeOutputs attitude = auxiliary_attitude(model);
+  return category == "orbit" || category == "range" || std::ranges::find(kAuxiliaryAngles, variable) != kAuxiliaryAngles.end() ||
+         (attitude.aerodynamic && is_unsteered_aerodynamic_angle(model, variable)) ||
+         (attitude.euler && is_unsteered_euler_angle(model, variable));
 }
 
 void evaluate_auxiliary(const FlightModel& model, VariableValues& values) {
@@ -76,6 +101,10 @@ void evaluate_auxiliary(const FlightModel& model, VariableValues& values) {
   const double surface0_m = r0 > 0.0 ? model.spheroid.surface_radius_from_sin_lat_m(r0_E.z() / r0)
                                      : model.spheroid.equatorial_radius_m();
   values[variable_id("DPRNG1")] = 0.5 * (surface0_m + values[kSurfaceRadius]) * angle;
+
+  // The attitude outputs the derivative did not need, from its body axes [IB].
+  const Mat3 C_AG = velocity_frame_C_AG(C_GI * components(values, kAirVelocity));
+  evaluate_unsteered_attitude(model, body_axes_C_BI(values), C_GI, C_AG, auxiliary_attitude(model), values);
 }
 
 }  // namespace openpost::dynamics

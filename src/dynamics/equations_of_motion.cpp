@@ -70,7 +70,8 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   values[kPhaseTime] = t - model.phase_start_time_s;
   set_components(values, kPosition, r_I);
   const double radius = r_I.norm();
-  const planet::GeodeticNormal normal = planet::geodetic_normal(model.spheroid, std::hypot(r_I.x(), r_I.y()), r_I.z());
+  const double equatorial_distance = std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y());  // not std::hypot: slower
+  const planet::GeodeticNormal normal = planet::geodetic_normal(model.spheroid, equatorial_distance, r_I.z());
   values[kRadius] = radius;
   values[kSurfaceRadius] = model.spheroid.surface_radius_from_sin_lat_m(r_I.z() / radius);
   values[kAltitude] = normal.height_m;

@@ -28,14 +28,15 @@ Forces forces_at(const FlightModel& model, std::span<const double> x, const Forc
                  VariableValues& values) {
   Forces f;
   // Attitude from the phase's steering (Eqs. V-40 to V-65, docs/steering.md).
-  f.C_BI = evaluate_attitude(model, x, c.C_GI, c.v_air_G, values, trial.angles);
+  const Attitude attitude = evaluate_attitude(model, x, c.C_GI, c.v_air_G, values, trial.angles);
+  f.C_BI = attitude.C_BI;
 
   // Static trim (Eqs. VI-18 to VI-26): the trimming engines' gimbal angles, or the flap deflections
   // the aerodynamic tables below read; the thrust moments at the solved throttle when it is one.
   const vehicle::GimbalTrim gimbal = evaluate_trim(model, values, trial.throttle);
 
   // Aerodynamic forces (Eqs. V-14 to V-21).
-  f.aero = vehicle::aerodynamic_forces(model.aerodynamics, values, c.dynamic_pressure_Pa, values[kAlpha]);
+  f.aero = vehicle::aerodynamic_forces(model.aerodynamics, values, c.dynamic_pressure_Pa, attitude.attack);
   values[kCd] = f.aero.coefficients.cd;
   values[kCl] = f.aero.coefficients.cl;
   values[kCy] = f.aero.coefficients.cy;

@@ -33,6 +33,13 @@ inline constexpr VariableId kSpeedOfSound = variable_id("CS");
 inline constexpr VariableId kMach = variable_id("MACH");
 inline constexpr VariableId kDynamicPressure = variable_id("DYNP");
 inline constexpr VariableId kReynolds = variable_id("REYNO");
+inline constexpr Triple kInertialEuler{variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
+inline constexpr Triple kRelativeEuler{variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
+inline constexpr Triple kAerodynamicAngles{variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
+// [IB] = C_BI row by row.
+inline constexpr std::array kBodyAxes{variable_id("IB11"), variable_id("IB12"), variable_id("IB13"),
+                                      variable_id("IB21"), variable_id("IB22"), variable_id("IB23"),
+                                      variable_id("IB31"), variable_id("IB32"), variable_id("IB33")};
 inline constexpr VariableId kAlpha = variable_id("ALPHA");
 inline constexpr VariableId kBeta = variable_id("BETA");
 inline constexpr VariableId kBank = variable_id("BNKANG");
@@ -88,6 +95,23 @@ inline void set_components(VariableValues& values, const Triple& ids, const Vec3
 
 [[nodiscard]] inline Vec3 components(const VariableValues& values, const Triple& ids) {
   return {values[ids[0]], values[ids[1]], values[ids[2]]};
+}
+
+// The dictionary variable of C_BI(row, column).
+[[nodiscard]] inline VariableId body_axes_element(Eigen::Index row, Eigen::Index column) {
+  return kBodyAxes[static_cast<std::size_t>(3 * row + column)];
+}
+
+inline void set_body_axes(VariableValues& values, const Mat3& C_BI) {
+  for (Eigen::Index i = 0; i < 3; ++i)
+    for (Eigen::Index j = 0; j < 3; ++j) values[body_axes_element(i, j)] = C_BI(i, j);
+}
+
+[[nodiscard]] inline Mat3 body_axes_C_BI(const VariableValues& values) {
+  Mat3 C_BI;
+  for (Eigen::Index i = 0; i < 3; ++i)
+    for (Eigen::Index j = 0; j < 3; ++j) C_BI(i, j) = values[body_axes_element(i, j)];
+  return C_BI;
 }
 
 }  // namespace openpost::dynamics::variable_groups

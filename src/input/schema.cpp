@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <string>
+#include <unordered_map>
 
 #include "openpost/core/text.hpp"
 
@@ -42,6 +44,13 @@ constexpr std::array<GroupName, 4> kGroups = {{
     {GroupKind::monte, "MONTE", "$MONTE"},
 }};
 
+// What find_input looks a name up by: its group and its name in upper case.
+std::string index_key(GroupKind group, std::string_view name) {
+  std::string key(1, static_cast<char>('0' + static_cast<int>(group)));
+  key += to_upper(name);
+  return key;
+}
+
 }  // namespace
 
 std::span<const InputSpec> all_inputs() { return catalog::kInputs; }
@@ -49,12 +58,17 @@ std::span<const InputSpec> all_inputs() { return catalog::kInputs; }
 const InputSpec& input_spec(InputId id) { return catalog::kInputs.at(static_cast<std::size_t>(id)); }
 
 std::optional<InputId> find_input(GroupKind group, std::string_view name) {
-  const auto& rows = catalog::kInputs;
-  const auto it = std::find_if(rows.begin(), rows.end(), [&](const InputSpec& s) {
-    return s.group == group && equal_ignoring_case(s.name, name);
-  });
-  if (it == rows.end()) return std::nullopt;
-  return static_cast<InputId>(it - rows.begin());
+  // The catalog by group and upper-case name, built on first use: phases are set up by name
+  // many times in a run (each event, each trajectory of a search).
+  static const std::unordered_map<std::string, InputId> index = [] {
+    std::unordered_map<std::string, InputId> rows;
+    for (std::size_t i = 0; i < catalog::kInputs.size(); ++i)
+      rows.emplace(index_key(catalog::kInputs[i].group, catalog::kInputs[i].name), static_cast<InputId>(i));
+    return rows;
+  }();
+  const auto it = index.find(index_key(group, name));
+  if (it == index.end()) return std::nullopt;
+  return it->second;
 }
 
 std::vector<std::string_view> input_names(GroupKind group) {

@@ -5,7 +5,11 @@
 namespace openpost::math {
 
 Mat3 elementary_rotation(Axis axis, double angle_rad) {
-  const double s = std::sin(angle_rad), c = std::cos(angle_rad);
+  return elementary_rotation(axis, CosSin{.cos = std::cos(angle_rad), .sin = std::sin(angle_rad)});
+}
+
+Mat3 elementary_rotation(Axis axis, CosSin angle) {
+  const double s = angle.sin, c = angle.cos;
   Mat3 C;
   switch (axis) {
     case Axis::x: C << 1.0, 0.0, 0.0, 0.0, c, s, 0.0, -s, c; break;

@@ -224,6 +224,8 @@ class Flight {
   // Applies the occurrences of the schedule's events `indices` at t_, in number order; each
   // starts its phase. Then the events that started being watched and are met already occur too.
   bool occur(std::vector<std::size_t> indices) {
+    // Every variable at the event, in the phase it ends: what the next phase carries.
+    dynamics::evaluate_auxiliary(setup_->model, values_);
     std::vector<std::size_t> started;
     for (std::size_t index : schedule_->order_simultaneous(indices)) {
       if (!schedule_->is_monitored(index)) continue;
@@ -319,7 +321,8 @@ class Flight {
       watches_.push_back(Watch{limit.variable, limit.limit, events::default_criterion_tolerance(limit.variable),
                                limit.direction, std::nullopt, a});
     }
-    for (const Watch& w : watches_) watches_need_auxiliary_ = watches_need_auxiliary_ || dynamics::is_auxiliary_variable(w.variable);
+    for (const Watch& w : watches_)
+      watches_need_auxiliary_ = watches_need_auxiliary_ || dynamics::is_auxiliary_variable(setup_->model, w.variable);
   }
 
   // The next print time, phase start + k PRNC, taken to 15 significant digits: the double nearest

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <iterator>
 #include <span>
 #include <variant>
 
@@ -15,6 +16,7 @@
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/planet/gravity_field.hpp"
 #include "openpost/sim/messages.hpp"
+#include "steering_setup.hpp"
 #include "trim_setup.hpp"
 
 namespace openpost::sim {
@@ -79,6 +81,37 @@ bool check_table_arguments(std::span<const TableRead> reads, const input::Phase&
       ok = false;
     }
   return ok;
+}
+
+// Every variable the derivative reads from the values it computes: the table arguments and
+// multipliers, the heating tables', the integrands, the wind's argument, the steering laws' and
+// the equations of generalized acceleration steering.
+std::vector<VariableId> derivative_reads(const dynamics::FlightModel& model, std::span<const TableRead> tables) {
+  std::vector<VariableId> reads{model.wind_argument};
+  for (const TableRead& r : tables) reads.push_back(r.variable);
+  std::ranges::copy(model.heating.table_reads(), std::back_inserter(reads));
+  std::ranges::copy(model.integrands, std::back_inserter(reads));
+  std::ranges::copy(variables_read_by(model.steering), std::back_inserter(reads));
+  const guidance::AccelerationSteering& acceleration = model.acceleration_steering;
+  for (std::size_t i = 0; i < acceleration.count; ++i) reads.push_back(acceleration.equations[i].variable);
+  return reads;
+}
+
+// Which auxiliary outputs the derivative computes itself (FlightModel): the unsteered attitude
+// angles when it or a model reads them (aeroheating and trim the aerodynamic angles, rate options
+// 2 to 8 the aerodynamic, option 9 the relative Euler angles), then the rest of
+// evaluate_auxiliary when it reads one of those.
+void set_derivative_needs(dynamics::FlightModel& model, std::span<const TableRead> tables) {
+  const std::vector<VariableId> reads = derivative_reads(model, tables);
+  const auto* rates = std::get_if<guidance::RateSteering>(&model.steering);
+  model.derivative_needs_aerodynamic_angles =
+      model.heating.active() || model.trim.active() || (rates && rates->option >= 2 && rates->option <= 8) ||
+      std::ranges::any_of(reads, [&](VariableId v) { return dynamics::is_unsteered_aerodynamic_angle(model, v); });
+  model.derivative_needs_euler_angles =
+      (rates && rates->option == 9) ||
+      std::ranges::any_of(reads, [&](VariableId v) { return dynamics::is_unsteered_euler_angle(model, v); });
+  model.derivative_needs_auxiliary =
+      std::ranges::any_of(reads, [&](VariableId v) { return dynamics::is_auxiliary_variable(model, v); });
 }
 
 dynamics::HoldDown hold_down(const input::InputSet& inputs) {
@@ -155,13 +188,9 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
   const std::vector<TableRead> reads = table_reads(setup.model);
   if (!check_table_arguments(reads, phase, out)) return std::nullopt;
   dynamics::FlightModel& model = setup.model;
-  model.derivative_needs_auxiliary =
-      dynamics::is_auxiliary_variable(model.wind_argument) ||
-      std::any_of(model.integrands.begin(), model.integrands.end(), dynamics::is_auxiliary_variable) ||
-      std::ranges::any_of(model.heating.table_reads(), dynamics::is_auxiliary_variable) ||
-      std::any_of(reads.begin(), reads.end(), [](const TableRead& r) { return dynamics::is_auxiliary_variable(r.variable); });
   const std::optional<SteeringStart> steering = build_steering(deck, phase, model, out);
   if (!steering) return std::nullopt;
+  set_derivative_needs(model, reads);
   setup.steering_start = *steering;
   // User integrals over a phase (INTGSP = 'PHASE') start again after each event.
   for (std::size_t i = 0; i < model.integrands.size(); ++i)

@@ -83,20 +83,6 @@ double deck_unit_si(const input::Deck& deck, VariableId v) {
   return to_si(1.0, variable_info(v).dimension, deck.units);
 }
 
-std::vector<VariableId> variables_read(const guidance::Steering& steering) {
-  std::vector<VariableId> reads;
-  if (const auto* angular = std::get_if<guidance::AngularSteering>(&steering))
-    for (const ChannelLaw& law : angular->channels) {
-      const std::vector<VariableId> more = guidance::variables_read(law);
-      reads.insert(reads.end(), more.begin(), more.end());
-    }
-  else {
-    const auto& rates = std::get<guidance::RateSteering>(steering);
-    for (const guidance::PolynomialLaw& rate : rates.body_rates) reads.push_back(rate.argument);
-    for (const guidance::PolynomialLaw& rate : rates.angle_rates) reads.push_back(rate.argument);
-  }
-  return reads;
-}
 
 class SteeringBuilder {
  public:
@@ -125,9 +111,6 @@ class SteeringBuilder {
         unused_if_set(*input::find_input(input::GroupKind::gendat, rate), "only rate steering (STEER = 'RATES') uses it");
       model.steering = std::move(steering);
     }
-    const std::vector<VariableId> reads = variables_read(model.steering);
-    model.derivative_needs_auxiliary = model.derivative_needs_auxiliary ||
-                                       std::any_of(reads.begin(), reads.end(), dynamics::is_auxiliary_variable);
     if (!ok_) return std::nullopt;
     return start;
   }
@@ -381,6 +364,21 @@ double* constant_of(ChannelLaw& law) {
 }
 
 }  // namespace
+
+std::vector<VariableId> variables_read_by(const guidance::Steering& steering) {
+  std::vector<VariableId> reads;
+  if (const auto* angular = std::get_if<guidance::AngularSteering>(&steering))
+    for (const ChannelLaw& law : angular->channels) {
+      const std::vector<VariableId> more = guidance::variables_read(law);
+      reads.insert(reads.end(), more.begin(), more.end());
+    }
+  else {
+    const auto& rates = std::get<guidance::RateSteering>(steering);
+    for (const guidance::PolynomialLaw& rate : rates.body_rates) reads.push_back(rate.argument);
+    for (const guidance::PolynomialLaw& rate : rates.angle_rates) reads.push_back(rate.argument);
+  }
+  return reads;
+}
 
 std::optional<SteeringStart> build_steering(const input::Deck& deck, const input::Phase& phase,
                                             dynamics::FlightModel& model, Diagnostics& out) {

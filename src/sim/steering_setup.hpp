@@ -8,6 +8,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/variable_values.hpp"
@@ -35,6 +36,9 @@ struct SteeringStart {
 // to `out` (then nothing is returned).
 [[nodiscard]] std::optional<SteeringStart> build_steering(const input::Deck& deck, const input::Phase& phase,
                                                           dynamics::FlightModel& model, Diagnostics& out);
+
+// The variables the steering's laws take as arguments.
+[[nodiscard]] std::vector<VariableId> variables_read_by(const guidance::Steering& steering);
 
 // Completes model.steering when the phase starts at (t, x): the launch frame [IL] from event 1's
 // position `initial_position_E_m` (LATL, LONL, AZL; Eq. III-2), the carried terms, which continue

@@ -69,25 +69,42 @@ std::optional<AerodynamicsModel> make_aerodynamics(const AerodynamicsSettings& s
   return model;
 }
 
+namespace {
+
+math::CosSin cos_sin(double angle_rad) { return {.cos = std::cos(angle_rad), .sin = std::sin(angle_rad)}; }
+
+AeroCoefficients lift_drag_to_both(double cd, double cl, double cy, math::CosSin alpha) {
+  return {cd, cl, cy, cd * alpha.cos - cl * alpha.sin, cd * alpha.sin + cl * alpha.cos};  // Eq. V-14
+}
+
+AeroCoefficients axial_normal_to_both(double ca, double cn, double cy, math::CosSin alpha) {
+  return {ca * alpha.cos + cn * alpha.sin, cn * alpha.cos - ca * alpha.sin, cy, ca, cn};  // Eq. V-14, inverted
+}
+
+}  // namespace
+
 AeroCoefficients from_lift_drag(double cd, double cl, double cy, double alpha_rad) {
-  const double cos_a = std::cos(alpha_rad), sin_a = std::sin(alpha_rad);
-  return {cd, cl, cy, cd * cos_a - cl * sin_a, cd * sin_a + cl * cos_a};  // Eq. V-14
+  return lift_drag_to_both(cd, cl, cy, cos_sin(alpha_rad));
 }
 
 AeroCoefficients from_axial_normal(double ca, double cn, double cy, double alpha_rad) {
-  const double cos_a = std::cos(alpha_rad), sin_a = std::sin(alpha_rad);
-  return {ca * cos_a + cn * sin_a, cn * cos_a - ca * sin_a, cy, ca, cn};  // Eq. V-14, inverted
+  return axial_normal_to_both(ca, cn, cy, cos_sin(alpha_rad));
 }
 
 AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values, double dynamic_pressure_Pa,
                               double alpha_rad) {
+  return aerodynamic_forces(model, values, dynamic_pressure_Pa, cos_sin(alpha_rad));
+}
+
+AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values, double dynamic_pressure_Pa,
+                              math::CosSin alpha) {
   AeroForces f;
   if (model.form == AeroForm::none) return f;
   const double first = model.drag_or_axial.evaluate(values);  // Eqs. V-15, V-16
   const double second = model.lift_or_normal.evaluate(values);
   const double cy = model.side.evaluate(values);
-  f.coefficients = model.form == AeroForm::lift_drag ? from_lift_drag(first, second, cy, alpha_rad)
-                                                     : from_axial_normal(first, second, cy, alpha_rad);
+  f.coefficients = model.form == AeroForm::lift_drag ? lift_drag_to_both(first, second, cy, alpha)
+                                                     : axial_normal_to_both(first, second, cy, alpha);
   const double qS = dynamic_pressure_Pa * model.reference_area_m2;
   f.drag_N = qS * f.coefficients.cd;
   f.lift_N = qS * f.coefficients.cl;
@@ -96,10 +113,10 @@ AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValu
   return f;
 }
 
-double total_angle_of_attack_rad(double alpha_rad, double beta_rad) {
-  // Eq. V-20 with V_A,B / V_A = (cos a cos b, sin b, sin a cos b): the angle whose cosine is the x part.
-  const double cb = std::cos(beta_rad);
-  return std::atan2(std::hypot(std::sin(alpha_rad) * cb, std::sin(beta_rad)), std::cos(alpha_rad) * cb);
+double total_angle_of_attack_rad(const Vec3& wind_direction_B) {
+  // Eq. V-20: the angle whose cosine is the x part (as an atan2, accurate near 0 and 180 deg).
+  const Vec3& u = wind_direction_B;
+  return std::atan2(std::sqrt(u.y() * u.y() + u.z() * u.z()), u.x());
 }
 
 }  // namespace openpost::vehicle

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 #include "fly_deck.hpp"
 #include "openpost/input/deck_reader.hpp"
@@ -123,6 +124,48 @@ $GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 20.0 $END
   EXPECT_NEAR(at_event(result, 1, "BNKANG"), 30.0 * kDeg, 1e-12);
   EXPECT_NEAR(at_event(result, 2, "PITI"), at_event(result, 1, "PITI"), 1e-15);
   EXPECT_NEAR(at_event(result, 2, "ROLI"), at_event(result, 1, "ROLI"), 1e-15);
+}
+
+// Every print row of a flight.
+class Rows final : public TrajectoryObserver {
+ public:
+  void row(const VariableValues& values, std::optional<double>) override { rows.push_back(values); }
+  std::vector<VariableValues> rows;
+};
+
+// The attitude angles a phase does not steer are computed where the derivative reads them, or
+// else with the auxiliary outputs from [IB] (docs/simulation.md): both give the same rows, and an
+// event on such an angle is located on it. Here with ALPHA = BETA = BNKANG = 0 and no wind x_B
+// lies along the relative velocity, so PITR is the relative flight-path angle GAMMAR.
+TEST(AttitudeOutputs, UnsteeredAnglesAreTheSameWhereverTheyAreComputed) {
+  const std::string events = R"(
+$GENDAT EVENT = 2, CRITR = 'PITR', VALUE = 5.0 $END
+$GENDAT EVENT = 3, CRITR = 'TDURP', VALUE = 3.0 $END
+)";
+  const std::string lazy = "$GENDAT" + kCoast + "PRNC = 1.0, FESN = 3, $END" + events;
+  // An integrand of each unsteered angle makes the derivative compute them all.
+  const std::string eager = "$GENDAT" + kCoast + "PRNC = 1.0, FESN = 3, INTGV = 'PITR', 'ROLI', 'ALPTOT', $END" + events;
+  Rows lazy_rows, eager_rows;
+  const FlightResult a = fly_text(lazy, &lazy_rows);
+  const FlightResult b = fly_text(eager, &eager_rows);
+  ASSERT_EQ(a.end, FlightEnd::final_event) << a.reason;
+  ASSERT_EQ(b.end, FlightEnd::final_event) << b.reason;
+  ASSERT_EQ(lazy_rows.rows.size(), eager_rows.rows.size());
+  ASSERT_GT(lazy_rows.rows.size(), 10u);
+  // The same trajectory (the integrals do not act on it); the angles to rounding, as the two
+  // paths form the velocity frame from the same velocity in different orders.
+  for (std::size_t k = 0; k < lazy_rows.rows.size(); ++k) {
+    EXPECT_EQ(lazy_rows.rows[k][*find_variable("TIME")], eager_rows.rows[k][*find_variable("TIME")]) << "row " << k;
+    for (std::string_view name : {"PITR", "YAWR", "ROLR", "PITI", "YAWI", "ROLI", "ALPTOT"})
+      EXPECT_NEAR(lazy_rows.rows[k][*find_variable(name)], eager_rows.rows[k][*find_variable(name)], 1e-14)
+          << name << " row " << k;
+  }
+  // The event on PITR: found at the same time both ways, where PITR = GAMMAR = 5 deg (to the
+  // location tolerance on the criterion and the rounding of the extraction).
+  EXPECT_NEAR(a.events.at(1).time_s, b.events.at(1).time_s, 1e-9);
+  EXPECT_NEAR(at_event(a, 1, "GAMMAR"), 5.0 * kDeg, 1e-9);
+  EXPECT_NEAR(at_event(a, 1, "PITR"), at_event(a, 1, "GAMMAR"), 1e-12);
+  EXPECT_NEAR(at_event(a, 1, "ALPTOT"), 0.0, 1e-12);
 }
 
 TEST(RateSteering, ConstantPitchRateFliesTheLinearPitchPolynomial) {

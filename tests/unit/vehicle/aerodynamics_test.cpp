@@ -224,20 +224,23 @@ TEST(AerodynamicForces, CoefficientsFollowTheirTables) {
   EXPECT_NEAR(f.drag_N, 150.0 * 0.275, 1e-12);
 }
 
+// The relative wind's direction in body axes at angle of attack a and sideslip b (Eq. V-19).
+Vec3 wind_B(double a, double b) { return {std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b)}; }
+
 TEST(TotalAngleOfAttack, HandValuesOfEqV20) {
-  EXPECT_NEAR(total_angle_of_attack_rad(30.0 * deg, 0.0), 30.0 * deg, tol);
-  EXPECT_NEAR(total_angle_of_attack_rad(0.0, -20.0 * deg), 20.0 * deg, tol);
-  EXPECT_NEAR(total_angle_of_attack_rad(90.0 * deg, 40.0 * deg), 90.0 * deg, tol);
-  EXPECT_NEAR(total_angle_of_attack_rad(180.0 * deg, 0.0), 180.0 * deg, tol);
-  EXPECT_NEAR(total_angle_of_attack_rad(1e-9, 0.0), 1e-9, 1e-24);  // where acos(cos a) would give 0
+  EXPECT_NEAR(total_angle_of_attack_rad(wind_B(30.0 * deg, 0.0)), 30.0 * deg, tol);
+  EXPECT_NEAR(total_angle_of_attack_rad(wind_B(0.0, -20.0 * deg)), 20.0 * deg, tol);
+  EXPECT_NEAR(total_angle_of_attack_rad(wind_B(90.0 * deg, 40.0 * deg)), 90.0 * deg, tol);
+  EXPECT_NEAR(total_angle_of_attack_rad(wind_B(180.0 * deg, 0.0)), 180.0 * deg, tol);
+  EXPECT_NEAR(total_angle_of_attack_rad(wind_B(1e-9, 0.0)), 1e-9, 1e-24);  // where acos(cos a) would give 0
+  // acos(cos a cos b) at a = 40, b = 25 deg: 46.0354... deg by hand
+  EXPECT_NEAR(total_angle_of_attack_rad(wind_B(40.0 * deg, 25.0 * deg)),
+              std::acos(std::cos(40.0 * deg) * std::cos(25.0 * deg)), tol);
 }
 
 TEST(TotalAngleOfAttack, IsTheAngleBetweenBodyXAndTheRelativeVelocity) {
-  for (const Vec3& v : {Vec3(100.0, 20.0, -30.0), Vec3(-5.0, 1.0, 2.0), Vec3(3.0, -4.0, 12.0)}) {
-    const math::AerodynamicAngles a = math::attack_and_sideslip(v);
-    EXPECT_NEAR(total_angle_of_attack_rad(a.attack_rad, a.sideslip_rad),
-                std::atan2(std::hypot(v.y(), v.z()), v.x()), tol);
-  }
+  for (const Vec3& v : {Vec3(100.0, 20.0, -30.0), Vec3(-5.0, 1.0, 2.0), Vec3(3.0, -4.0, 12.0)})
+    EXPECT_NEAR(total_angle_of_attack_rad(v), std::acos(v.x() / v.norm()), tol);
 }
 
 // Settings validation.

@@ -61,9 +61,16 @@ struct FlightModel {
   double impulse_propellant_at_event_N = 0.0;
   HoldDown hold_down = HoldDown::none;
   std::vector<VariableId> integrands;  // INTGV(i): x[kFirstIntegralIndex + i]' = value of it
-  // An integrand, a table argument or multiplier, or the wind's argument is an auxiliary output
-  // (is_auxiliary_variable), so the derivative computes those too, before the air data.
+  // The derivative reads an auxiliary output (is_auxiliary_variable: an integrand, a table
+  // argument or multiplier, the wind's argument, a steering law's argument or an equation of
+  // generalized acceleration steering), so it computes those too, before the air data.
   bool derivative_needs_auxiliary = false;
+  // The same for the attitude angles the phase does not steer: the derivative computes them when
+  // one of those or a model reads them, else evaluate_auxiliary does, from [IB]. The aerodynamic
+  // angles and ALPTOT (Eqs. VII-8, V-20) for aeroheating, trim and rate options 2 to 8 too; the
+  // Euler angles (Eqs. VII-9, VII-10) for rate option 9.
+  bool derivative_needs_aerodynamic_angles = false;
+  bool derivative_needs_euler_angles = false;
   double phase_start_time_s = 0.0;
   Vec3 initial_position_E_m = Vec3::Zero();  // where the flight began, planet-fixed (DPRNG1)
 };

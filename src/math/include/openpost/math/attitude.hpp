@@ -6,6 +6,12 @@ namespace openpost::math {
 // A coordinate axis of a frame, for elementary rotations.
 enum class Axis { x, y, z };
 
+// An angle's cosine and sine, for rotations built without evaluating them again.
+struct CosSin {
+  double cos = 1.0;
+  double sin = 0.0;
+};
+
 // Inertial Euler angles, measured from the launch (L) frame: roll first, yaw second, pitch third
 // (fig. III-5). All zero puts the body axes on the launch axes (x_B along the launch vertical).
 struct InertialEulerAngles {

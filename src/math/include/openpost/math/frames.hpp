@@ -22,6 +22,9 @@ namespace openpost::math {
 // the frame turned by angle_rad about that axis. Every matrix below is a product of these.
 [[nodiscard]] Mat3 elementary_rotation(Axis axis, double angle_rad);
 
+// The same from the angle's cosine and sine.
+[[nodiscard]] Mat3 elementary_rotation(Axis axis, CosSin angle);
+
 // [IL], Eq. III-2: inertial to launch, from the launch latitude phi_L, inertial longitude theta_L
 // and azimuth Az_L. x_L is along the radius at (phi_L, theta_L); z_L is horizontal along Az_L.
 [[nodiscard]] Mat3 make_C_LI(double launch_lat_rad, double launch_inertial_lon_rad,

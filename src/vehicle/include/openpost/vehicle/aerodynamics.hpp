@@ -22,6 +22,7 @@
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/linear_algebra.hpp"
 #include "openpost/core/variable_values.hpp"
+#include "openpost/math/attitude.hpp"
 #include "openpost/math/table_spec.hpp"
 #include "openpost/vehicle/coefficient_sum.hpp"
 
@@ -87,10 +88,14 @@ struct AeroForces {
 // them, into `values`. The acceleration of Eq. V-22 is force_B_N divided by the mass.
 [[nodiscard]] AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values,
                                             double dynamic_pressure_Pa, double alpha_rad);
+// The same from the cosine and sine of alpha (the equations of motion have them as ratios of the
+// relative wind's body components, without ALPHA itself).
+[[nodiscard]] AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values,
+                                            double dynamic_pressure_Pa, math::CosSin alpha);
 
-// Eq. V-20: the total angle of attack, between x_B and the relative velocity,
-// alpha_T = acos(V_A,xB / V_A) = acos(cos(alpha) cos(beta)), computed in the atan2 form that keeps
-// full precision near 0 and 180 deg.
-[[nodiscard]] double total_angle_of_attack_rad(double alpha_rad, double beta_rad);
+// Eq. V-20: the total angle of attack, between x_B and the relative velocity V_A,B (body axes, any
+// length), alpha_T = acos(V_A,xB / V_A) = acos(cos(alpha) cos(beta)), computed in the atan2 form
+// that keeps full precision near 0 and 180 deg.
+[[nodiscard]] double total_angle_of_attack_rad(const Vec3& relative_velocity_B);
 
 }  // namespace openpost::vehicle

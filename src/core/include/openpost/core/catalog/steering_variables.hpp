@@ -7,9 +7,20 @@
 
 namespace openpost::catalog {
 
-// Every one is computed by each evaluation of the equations of motion, whatever the steering
-// (docs/steering.md): the Euler angles from the actual body axes (Eqs. VII-9, VII-10).
+// Every one is defined whatever the steering (docs/steering.md). The Euler angles a phase does
+// not steer come from the actual body axes [IB] (Eqs. VII-9, VII-10): in each evaluation of the
+// equations of motion when the derivative reads them, else with the auxiliary outputs, where
+// prints and event criteria read them.
 inline constexpr std::array kSteeringVariables = std::to_array<VariableInfo>({
+    {"IB11", Dimension::dimensionless, "attitude", "[IB], the inertial-to-body direction cosines (v_B = [IB] v_I; POST's IB(I)), row 1 column 1: x_B along the inertial X axis"},
+    {"IB12", Dimension::dimensionless, "attitude", "[IB] row 1 column 2: x_B along the inertial Y axis"},
+    {"IB13", Dimension::dimensionless, "attitude", "[IB] row 1 column 3: x_B along the inertial Z axis"},
+    {"IB21", Dimension::dimensionless, "attitude", "[IB] row 2 column 1: y_B along the inertial X axis"},
+    {"IB22", Dimension::dimensionless, "attitude", "[IB] row 2 column 2: y_B along the inertial Y axis"},
+    {"IB23", Dimension::dimensionless, "attitude", "[IB] row 2 column 3: y_B along the inertial Z axis"},
+    {"IB31", Dimension::dimensionless, "attitude", "[IB] row 3 column 1: z_B along the inertial X axis"},
+    {"IB32", Dimension::dimensionless, "attitude", "[IB] row 3 column 2: z_B along the inertial Y axis"},
+    {"IB33", Dimension::dimensionless, "attitude", "[IB] row 3 column 3: z_B along the inertial Z axis"},
     {"ROLI", Dimension::angle, "attitude", "inertial roll Euler angle, from the launch frame L (Eq. III-5)"},
     {"YAWI", Dimension::angle, "attitude", "inertial yaw Euler angle, from the launch frame L (Eq. III-5)"},
     {"PITI", Dimension::angle, "attitude", "inertial pitch Euler angle, from the launch frame L (Eq. III-5)"},
