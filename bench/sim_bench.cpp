@@ -6,6 +6,8 @@
 //   three-stage ascent under 1 ms).
 //   BM_*Derivative  one evaluate_derivative of the first phase's model, on printed states along the flight
 //   BM_*Run         fly(deck) from the parsed deck: set-up, steps, events; no output
+//   BM_AscentToOrbitRun  the ascent example without its 600 s coast (event 6, orbit insertion at
+//                   744 s, made the final event): the powered flight the target speaks of
 
 #include <benchmark/benchmark.h>
 
@@ -88,12 +90,27 @@ void derivative(benchmark::State& state, const input::Deck& deck, double first_p
   }
 }
 
+// The ascent ending at orbit insertion: its final event number FESN = 7 made 6.
+std::string ascent_to_orbit_text() {
+  std::string text = ascent_text();
+  const std::size_t at = text.find("FESN = 7");
+  if (at == std::string::npos) return {};
+  text.replace(at, 8, "FESN = 6");
+  return text;
+}
+
 void run(benchmark::State& state, const input::Deck& deck) {
+  std::size_t steps = 0;
+  double end_s = 0.0;
   for (auto _ : state) {
     const sim::FlightResult result = sim::fly(deck, nullptr);
     benchmark::DoNotOptimize(result.steps);
     if (result.end != sim::FlightEnd::final_event) state.SkipWithError("the deck did not reach its final event");
+    steps = result.steps;
+    end_s = result.events.empty() ? 0.0 : result.events.back().time_s;
   }
+  state.counters["steps"] = static_cast<double>(steps);
+  state.counters["flight_s"] = end_s;
 }
 
 void BM_Case6Derivative(benchmark::State& state) { derivative(state, read(kCase6Deck, "case6.deck"), 30.0); }
@@ -101,10 +118,12 @@ void BM_Case6Run(benchmark::State& state) { run(state, read(kCase6Deck, "case6.d
 // The ascent's first-phase model (engines, drag, steering) on the states of its first 150 s.
 void BM_AscentDerivative(benchmark::State& state) { derivative(state, read(ascent_text(), "delta3_ascent.deck"), 150.0); }
 void BM_AscentRun(benchmark::State& state) { run(state, read(ascent_text(), "delta3_ascent.deck")); }
+void BM_AscentToOrbitRun(benchmark::State& state) { run(state, read(ascent_to_orbit_text(), "delta3_ascent.deck")); }
 
 BENCHMARK(BM_Case6Derivative);
 BENCHMARK(BM_Case6Run)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AscentDerivative);
 BENCHMARK(BM_AscentRun)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_AscentToOrbitRun)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

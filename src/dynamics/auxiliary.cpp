@@ -56,55 +56,71 @@ bool is_unsteered_euler_angle(const FlightModel& model, VariableId variable) {
          (in(kRelativeEuler, variable) && steered != guidance::AngleSet::relative_euler);
 }
 
-bool is_auxiliary_variable(const FlightModel& model, VariableId variable) {
+AuxiliaryGroups auxiliary_groups_of(const FlightModel& model, VariableId variable) {
   const std::string_view category = variable_info(variable).category;
   const AttitudeOutputs attitude = auxiliary_attitude(model);
-  return category == "orbit" || category == "range" || std::ranges::find(kAuxiliaryAngles, variable) != kAuxiliaryAngles.end() ||
-         (attitude.aerodynamic && is_unsteered_aerodynamic_angle(model, variable)) ||
-         (attitude.euler && is_unsteered_euler_angle(model, variable));
+  AuxiliaryGroups g;
+  g.position = std::ranges::find(kLatitudesLongitudes, variable) != kLatitudesLongitudes.end();
+  g.heading = std::ranges::find(kHeadings, variable) != kHeadings.end();
+  g.orbit = category == "orbit";
+  g.range = category == "range";
+  g.attitude = (attitude.aerodynamic && is_unsteered_aerodynamic_angle(model, variable)) ||
+               (attitude.euler && is_unsteered_euler_angle(model, variable));
+  return g;
 }
 
-void evaluate_auxiliary(const FlightModel& model, VariableValues& values) {
+void evaluate_auxiliary(const FlightModel& model, VariableValues& values, const AuxiliaryGroups& groups) {
   const double t = values[kTime];
   const Vec3 r_I = components(values, kPosition);
   const Vec3 v_I = components(values, kVelocity);
+  const Mat3 C_GI = math::make_C_GI(r_I);
 
   // Latitudes and longitudes (Eqs. IV-1, VII-7): the exact geodetic latitude of the normal.
-  const planet::PlanetPosition where = planet::planet_position(model.spheroid, model.planet.rotation_rate_rad_s, r_I, t);
-  values[variable_id("GDLAT")] = where.geodetic_lat_rad;
-  values[variable_id("GCLAT")] = where.geocentric_lat_rad;
-  values[variable_id("LONG")] = where.relative_lon_rad;
-  values[variable_id("LONGI")] = wrap_positive(where.inertial_lon_rad);
+  if (groups.position) {
+    const planet::PlanetPosition where =
+        planet::planet_position(model.spheroid, model.planet.rotation_rate_rad_s, r_I, t);
+    values[variable_id("GDLAT")] = where.geodetic_lat_rad;
+    values[variable_id("GCLAT")] = where.geocentric_lat_rad;
+    values[variable_id("LONG")] = where.relative_lon_rad;
+    values[variable_id("LONGI")] = wrap_positive(where.inertial_lon_rad);
+  }
 
   // Flight-path angles and azimuths of the three velocities (Eq. VII-7).
-  const Vec3 u_r = r_I / where.radius_m;
-  const Mat3 C_GI = math::make_C_GI(r_I);
-  set_heading(values, v_I, u_r, C_GI, variable_id("GAMMAI"), variable_id("AZVELI"));
-  set_heading(values, components(values, kRelativeVelocity), u_r, C_GI, variable_id("GAMMAR"), variable_id("AZVELR"));
-  set_heading(values, components(values, kAirVelocity), u_r, C_GI, variable_id("GAMMAA"), variable_id("AZVELA"));
+  if (groups.heading) {
+    const Vec3 u_r = r_I / values[kRadius];
+    set_heading(values, v_I, u_r, C_GI, variable_id("GAMMAI"), variable_id("AZVELI"));
+    set_heading(values, components(values, kRelativeVelocity), u_r, C_GI, variable_id("GAMMAR"), variable_id("AZVELR"));
+    set_heading(values, components(values, kAirVelocity), u_r, C_GI, variable_id("GAMMAA"), variable_id("AZVELA"));
+  }
 
   // Conic calculations (Eq. VII-1). The apsis altitudes are above the surface below the perigee
   // (h_p = r_p - R_s(phi_p), h_a = r_a - R_s(phi_p)); an oblate spheroid's radius is the same at
   // -phi_p, below the apogee.
-  const orbit::ConicElements conic = orbit::conic_elements(r_I, v_I, model.planet.mu_m3_s2);
-  orbit::set_conic_variables(conic, values);
-  const double surface_m = model.spheroid.surface_radius_m(conic.perigee_latitude_rad);
-  values[variable_id("ALTP")] = conic.perigee_radius_m - surface_m;
-  values[variable_id("ALTA")] = conic.apogee_radius_m - surface_m;
+  if (groups.orbit) {
+    const orbit::ConicElements conic = orbit::conic_elements(r_I, v_I, model.planet.mu_m3_s2);
+    orbit::set_conic_variables(conic, values);
+    const double surface_m = model.spheroid.surface_radius_m(conic.perigee_latitude_rad);
+    values[variable_id("ALTP")] = conic.perigee_radius_m - surface_m;
+    values[variable_id("ALTA")] = conic.apogee_radius_m - surface_m;
+  }
 
   // Dot-product downrange (p. VII-2): the angle between the initial and the current position in
   // the planet-fixed frame, times the mean of the surface radii below them.
-  const Vec3 r_E = math::make_C_EI(model.planet.rotation_rate_rad_s, t) * r_I;
-  const Vec3& r0_E = model.initial_position_E_m;
-  const double angle = std::atan2(r0_E.cross(r_E).norm(), r0_E.dot(r_E));
-  const double r0 = r0_E.norm();
-  const double surface0_m = r0 > 0.0 ? model.spheroid.surface_radius_from_sin_lat_m(r0_E.z() / r0)
-                                     : model.spheroid.equatorial_radius_m();
-  values[variable_id("DPRNG1")] = 0.5 * (surface0_m + values[kSurfaceRadius]) * angle;
+  if (groups.range) {
+    const Vec3 r_E = math::make_C_EI(model.planet.rotation_rate_rad_s, t) * r_I;
+    const Vec3& r0_E = model.initial_position_E_m;
+    const double angle = std::atan2(r0_E.cross(r_E).norm(), r0_E.dot(r_E));
+    const double r0 = r0_E.norm();
+    const double surface0_m = r0 > 0.0 ? model.spheroid.surface_radius_from_sin_lat_m(r0_E.z() / r0)
+                                       : model.spheroid.equatorial_radius_m();
+    values[variable_id("DPRNG1")] = 0.5 * (surface0_m + values[kSurfaceRadius]) * angle;
+  }
 
   // The attitude outputs the derivative did not need, from its body axes [IB].
-  const Mat3 C_AG = velocity_frame_C_AG(C_GI * components(values, kAirVelocity));
-  evaluate_unsteered_attitude(model, body_axes_C_BI(values), C_GI, C_AG, auxiliary_attitude(model), values);
+  if (groups.attitude) {
+    const Mat3 C_AG = velocity_frame_C_AG(C_GI * components(values, kAirVelocity));
+    evaluate_unsteered_attitude(model, body_axes_C_BI(values), C_GI, C_AG, auxiliary_attitude(model), values);
+  }
 }
 
 }  // namespace openpost::dynamics

@@ -93,7 +93,7 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   set_components(values, kAirVelocity, v_air_I);
   const double airspeed = v_air_I.norm();
   values[kAirspeed] = airspeed;
-  if (model.derivative_needs_auxiliary) evaluate_auxiliary(model, values);
+  if (model.derivative_auxiliary.any()) evaluate_auxiliary(model, values, model.derivative_auxiliary);
 
   // Atmosphere at the oblate altitude and air data.
   const atmosphere::AtmosphereState air = model.atmosphere->evaluate(normal.height_m);

@@ -3,11 +3,9 @@
 #include <cmath>
 #include <vector>
 
-#include "force_stage.hpp"
 #include "openpost/core/constants.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
-#include "openpost/math/frames.hpp"
 #include "openpost/vehicle/propulsion.hpp"
 #include "variable_groups.hpp"
 
@@ -17,17 +15,11 @@ namespace {
 using namespace variable_groups;
 
 // The body axes at (t, x), as the derivative's force part puts them (generalized acceleration
-// steering solved): the derivative's values, then the force part again from them.
-Mat3 body_axes_C_BI(const FlightModel& model, double t, std::span<const double> x, VariableValues& values) {
+// steering solved: its last evaluation is at the solution): the derivative's [IB].
+Mat3 body_axes_at(const FlightModel& model, double t, std::span<const double> x, VariableValues& values) {
   std::vector<double> dxdt(x.size());
   evaluate_derivative(model, t, x, dxdt, values);
-  const Mat3 C_GI = math::make_C_GI(position_I(x));
-  const ForceConditions conditions{.C_GI = C_GI,
-                                   .v_air_G = C_GI * components(values, kAirVelocity),
-                                   .air = model.atmosphere->evaluate(values[kAltitude]),
-                                   .dynamic_pressure_Pa = values[kDynamicPressure],
-                                   .mass_kg = x[kMassIndex]};
-  return evaluate_forces(model, x, conditions, values).C_BI;
+  return body_axes_C_BI(values);
 }
 
 // The speed the velocity losses are taken along.
@@ -50,7 +42,7 @@ ImpulseResult apply_impulse(const FlightModel& model, double t, std::span<double
     result.delta_v_m_s = -exhaust_speed * std::log1p(-result.propellant_N / weight_N);  // Eq. VI-15
   }
   VariableValues values;
-  const Mat3 C_BI = body_axes_C_BI(model, t, x, values);
+  const Mat3 C_BI = body_axes_at(model, t, x, values);
   const Vec3 v_before = velocity_I(x);
   const Vec3 direction_I =
       C_BI.transpose() * vehicle::thrust_direction_B(spec.incidence_pitch_rad, spec.incidence_yaw_rad);

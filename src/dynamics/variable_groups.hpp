@@ -80,12 +80,11 @@ inline constexpr VariableId kVelocityMargin = variable_id("DVMAR");
 inline constexpr VariableId kMarginRequired = variable_id("DVREQ");
 inline constexpr VariableId kExcessVelocity = variable_id("DVEXC");
 
-// Written by evaluate_auxiliary (besides the "orbit" and "range" categories).
-inline constexpr std::array kAuxiliaryAngles{
-    variable_id("GDLAT"),  variable_id("GCLAT"),  variable_id("LONG"),   variable_id("LONGI"),
-    variable_id("GAMMAI"), variable_id("AZVELI"), variable_id("GAMMAR"), variable_id("AZVELR"),
-    variable_id("GAMMAA"), variable_id("AZVELA"),
-};
+// Written by evaluate_auxiliary (besides the "orbit" and "range" categories and the attitude).
+inline constexpr std::array kLatitudesLongitudes{variable_id("GDLAT"), variable_id("GCLAT"), variable_id("LONG"),
+                                                 variable_id("LONGI")};
+inline constexpr std::array kHeadings{variable_id("GAMMAI"), variable_id("AZVELI"), variable_id("GAMMAR"),
+                                      variable_id("AZVELR"), variable_id("GAMMAA"), variable_id("AZVELA")};
 
 inline void set_components(VariableValues& values, const Triple& ids, const Vec3& v) {
   values[ids[0]] = v.x();

@@ -27,7 +27,11 @@ double wrap_two_pi(double x) {
   return w >= kTwoPi ? 0.0 : w;  // -tiny + 2 pi rounds to 2 pi
 }
 
-double latitude_of(const Vec3& u) { return std::atan2(u.z(), std::hypot(u.x(), u.y())); }
+// sqrt(a^2 + b^2), not std::hypot, which costs more than an atan2: no overflow is possible for
+// the positions, velocities and angular momenta of flight (|h| < 1e154 m^2/s).
+double norm_of(double a, double b) { return std::sqrt(a * a + b * b); }
+
+double latitude_of(const Vec3& u) { return std::atan2(u.z(), norm_of(u.x(), u.y())); }
 double longitude_of(const Vec3& u) { return wrap_two_pi(std::atan2(u.y(), u.x())); }
 
 std::string components(const Vec3& x) { return fmt::format("{}, {}, {}", x.x(), x.y(), x.z()); }
@@ -150,13 +154,13 @@ ConicElements conic_elements(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu_m
     // theta = cos^-1((p/r - 1)/e), without their cancellation near e = 0 and e = 1.
     const double e_cos = p / r - 1.0;
     const double e_sin = h * rv / (mu * r);
-    c.eccentricity = std::hypot(e_cos, e_sin);
+    c.eccentricity = norm_of(e_cos, e_sin);
     c.circular = c.eccentricity < kCircularEccentricity;
 
     // i = cos^-1(h_z / h); node along u_n = z x h / |z x h| (VII-1), both by atan2.
     const Vec3 u_h = c.h_I_m2_s / h;
     u_theta = u_h.cross(u_r);
-    const double n = std::hypot(c.h_I_m2_s.x(), c.h_I_m2_s.y());  // |z x h| = h sin i
+    const double n = norm_of(c.h_I_m2_s.x(), c.h_I_m2_s.y());  // |z x h| = h sin i
     c.inclination_rad = std::atan2(n, c.h_I_m2_s.z());
     c.equatorial = n < kEquatorialSinInclination * h;
     Vec3 u_node = Vec3::UnitX();  // equatorial convention: node on the x axis
@@ -186,10 +190,10 @@ ConicElements conic_elements(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu_m
   c.perigee_speed_m_s = c.rectilinear ? kInf : h / c.perigee_radius_m;
 
   // Velocity to circularize: V_c = sqrt(mu/r) along u_h x u_r, minus V_I. With V_I = V_r u_r +
-  // (h/r) u_theta this is hypot(V_r, V_c - h/r), which is also the answer for every plane through
+  // (h/r) u_theta this is |(V_r, V_c - h/r)|, which is also the answer for every plane through
   // r when the orbit is rectilinear.
   c.circular_speed_m_s = std::sqrt(mu / r);
-  c.dv_circularize_m_s = std::hypot(rv / r, c.circular_speed_m_s - h / r);
+  c.dv_circularize_m_s = norm_of(rv / r, c.circular_speed_m_s - h / r);
 
   c.asymptote_declination_rad = kNaN;
   c.asymptote_right_ascension_rad = kNaN;

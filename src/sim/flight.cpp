@@ -217,7 +217,7 @@ class Flight {
       return fail(make_diagnostic(messages::step_failed, number_text(active_.event_number), t, cause.message));
     }
     values = scratch_;  // the stepper's last evaluation is at the step's end
-    if (watches_need_auxiliary_) dynamics::evaluate_auxiliary(setup_->model, values);
+    if (watched_auxiliary_.any()) dynamics::evaluate_auxiliary(setup_->model, values, watched_auxiliary_);
     return true;
   }
 
@@ -313,7 +313,7 @@ class Flight {
   // occurs, which starts a phase) and the phase's abort limits.
   void collect_watches() {
     watches_.clear();
-    watches_need_auxiliary_ = false;
+    watched_auxiliary_ = {};
     for (const events::Monitored& m : schedule_->monitored())
       watches_.push_back(Watch{m.criterion, m.target, m.tolerance, m.direction, m.index, 0});
     for (std::size_t a = 0; a < abort_limits_.size(); ++a) {
@@ -321,8 +321,7 @@ class Flight {
       watches_.push_back(Watch{limit.variable, limit.limit, events::default_criterion_tolerance(limit.variable),
                                limit.direction, std::nullopt, a});
     }
-    for (const Watch& w : watches_)
-      watches_need_auxiliary_ = watches_need_auxiliary_ || dynamics::is_auxiliary_variable(setup_->model, w.variable);
+    for (const Watch& w : watches_) watched_auxiliary_ |= dynamics::auxiliary_groups_of(setup_->model, w.variable);
   }
 
   // The next print time, phase start + k PRNC, taken to 15 significant digits: the double nearest
@@ -377,7 +376,7 @@ class Flight {
   std::optional<Stepper> stepper_;
   std::vector<AbortLimit> abort_limits_;
   std::vector<Watch> watches_;
-  bool watches_need_auxiliary_ = false;  // a watched variable is an auxiliary output
+  dynamics::AuxiliaryGroups watched_auxiliary_;  // the auxiliary outputs among the watched variables
   std::vector<double> x_, x_start_, x_trial_, dxdt_;
   VariableValues values_, values_start_, values_trial_, scratch_;
   Vec3 initial_position_E_m_ = Vec3::Zero();

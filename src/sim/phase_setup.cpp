@@ -110,8 +110,8 @@ void set_derivative_needs(dynamics::FlightModel& model, std::span<const TableRea
   model.derivative_needs_euler_angles =
       (rates && rates->option == 9) ||
       std::ranges::any_of(reads, [&](VariableId v) { return dynamics::is_unsteered_euler_angle(model, v); });
-  model.derivative_needs_auxiliary =
-      std::ranges::any_of(reads, [&](VariableId v) { return dynamics::is_auxiliary_variable(model, v); });
+  model.derivative_auxiliary = {};
+  for (VariableId v : reads) model.derivative_auxiliary |= dynamics::auxiliary_groups_of(model, v);
 }
 
 dynamics::HoldDown hold_down(const input::InputSet& inputs) {
@@ -171,7 +171,7 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
           .margin_percent = inputs.real(input_id("DVMPCT")).value_or(0.0),
           .hold_down = hold_down(inputs),
           .integrands = variables_of(inputs, input_id("INTGV")),
-          .derivative_needs_auxiliary = false,
+          .derivative_auxiliary = {},
           .phase_start_time_s = start_time_s,
           .initial_position_E_m = initial_position_E_m,
       },

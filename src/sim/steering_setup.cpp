@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <variant>
 
 #include "openpost/dynamics/equations_of_motion.hpp"
@@ -27,13 +30,26 @@ using input::InputId;
 using messages::number_text;
 
 // The inputs of one steering channel (steering_inputs.hpp), by the channel's prefix.
+// A channel's law inputs are <prefix><suffix>: ALPLAW, PITPC, ...
+constexpr std::array<std::string_view, 11> kLawSuffixes{"LAW", "PC",  "PCV", "TAB", "PLE", "PLV",
+                                                        "FBV", "FBR", "FBD", "KD",  "KR"};
+
 struct Channel {
+  Channel(std::string prefix_, std::string label_, std::optional<InputId> constant_)
+      : prefix(std::move(prefix_)), label(std::move(label_)), constant(constant_) {
+    for (std::size_t i = 0; i < kLawSuffixes.size(); ++i)
+      law_inputs[i] = *input::find_input(input::GroupKind::gendat, prefix + std::string(kLawSuffixes[i]));
+  }
+
   std::string prefix;  // ALP, BET, BNK, ROL, YAW, PIT
   std::string label;   // for messages
   std::optional<InputId> constant;  // ALPHA, BETA, BNKANG: the aerodynamic channels' c0 too
+  std::array<InputId, kLawSuffixes.size()> law_inputs{};  // looked up once: phases are set up often
 
+  // The input <prefix><suffix>; `suffix` is one of kLawSuffixes.
   [[nodiscard]] InputId id(std::string_view suffix) const {
-    return *input::find_input(input::GroupKind::gendat, prefix + std::string(suffix));
+    const auto* at = std::find(kLawSuffixes.begin(), kLawSuffixes.end(), suffix);
+    return law_inputs.at(static_cast<std::size_t>(at - kLawSuffixes.begin()));
   }
 };
 
@@ -180,14 +196,13 @@ class SteeringBuilder {
   ChannelLaw channel_law(const Channel& c, bool& carried) {
     const std::string law = inputs_.text(c.id("LAW")).value_or("POLY");
     const auto not_for = [&](std::initializer_list<const char*> suffixes) {
-      for (const char* suffix : suffixes)
-        unused_if_set(c.id(suffix), fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix));
+      const std::string why = fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix);
+      for (const char* suffix : suffixes) unused_if_set(c.id(suffix), why);
       if (law != "POLY")
         for (std::size_t e = 2; e <= 4; ++e)
           if (set_here(c.id("PC"), e))
             report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
-                                   number_text(phase_.event_number),
-                                   fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix)));
+                                   number_text(phase_.event_number), why));
     };
     if (law == "TABLE") {
       not_for({"PCV", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"});

@@ -20,17 +20,18 @@ namespace openpost::dynamics {
 void evaluate_derivative(const FlightModel& model, double t, std::span<const double> x, std::span<double> dxdt,
                          VariableValues& values);
 
-// The outputs the derivative does not need (latitudes and longitudes, flight-path angles and
-// azimuths, Eq. VII-7; conic elements, VII-1; dot-product downrange, VII-2; the attitude angles
-// the phase does not steer, VII-8 to VII-10 and V-20, unless the derivative computes them,
-// FlightModel::derivative_needs_aerodynamic_angles and derivative_needs_euler_angles), from the
-// position, velocities and [IB] that evaluate_derivative left in `values`.
-void evaluate_auxiliary(const FlightModel& model, VariableValues& values);
+// The outputs the derivative does not need, by group (auxiliary_groups.hpp): latitudes and
+// longitudes, flight-path angles and azimuths (Eq. VII-7); conic elements (VII-1); dot-product
+// downrange (VII-2); the attitude angles the phase does not steer (VII-8 to VII-10, V-20) unless
+// the derivative computes them (FlightModel::derivative_needs_aerodynamic_angles,
+// derivative_needs_euler_angles). From the position, velocities and [IB] that evaluate_derivative
+// left in `values`.
+void evaluate_auxiliary(const FlightModel& model, VariableValues& values,
+                        const AuxiliaryGroups& groups = AuxiliaryGroups::all());
 
-// Whether evaluate_auxiliary, not evaluate_derivative, computes `variable` in the phase of
-// `model`: the "orbit" and "range" variables of the dictionary, the latitudes, longitudes,
-// flight-path angles and azimuths, and the unsteered attitude angles the derivative does not need.
-[[nodiscard]] bool is_auxiliary_variable(const FlightModel& model, VariableId variable);
+// The group of evaluate_auxiliary that computes `variable` in the phase of `model`; none when
+// evaluate_derivative does.
+[[nodiscard]] AuxiliaryGroups auxiliary_groups_of(const FlightModel& model, VariableId variable);
 
 // Whether `variable` is ALPTOT or an aerodynamic angle the phase of `model` does not steer.
 [[nodiscard]] bool is_unsteered_aerodynamic_angle(const FlightModel& model, VariableId variable);

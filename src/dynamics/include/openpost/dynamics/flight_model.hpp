@@ -12,6 +12,7 @@
 #include "openpost/atmosphere/wind.hpp"
 #include "openpost/core/linear_algebra.hpp"
 #include "openpost/core/variables.hpp"
+#include "openpost/dynamics/auxiliary_groups.hpp"
 #include "openpost/guidance/acceleration_steering.hpp"
 #include "openpost/guidance/steering.hpp"
 #include "openpost/planet/gravity_field.hpp"
@@ -61,10 +62,10 @@ struct FlightModel {
   double impulse_propellant_at_event_N = 0.0;
   HoldDown hold_down = HoldDown::none;
   std::vector<VariableId> integrands;  // INTGV(i): x[kFirstIntegralIndex + i]' = value of it
-  // The derivative reads an auxiliary output (is_auxiliary_variable: an integrand, a table
+  // The auxiliary outputs the derivative reads (auxiliary_groups_of: an integrand, a table
   // argument or multiplier, the wind's argument, a steering law's argument or an equation of
-  // generalized acceleration steering), so it computes those too, before the air data.
-  bool derivative_needs_auxiliary = false;
+  // generalized acceleration steering), so it computes those groups too, before the air data.
+  AuxiliaryGroups derivative_auxiliary;
   // The same for the attitude angles the phase does not steer: the derivative computes them when
   // one of those or a model reads them, else evaluate_auxiliary does, from [IB]. The aerodynamic
   // angles and ALPTOT (Eqs. VII-8, V-20) for aeroheating, trim and rate options 2 to 8 too; the

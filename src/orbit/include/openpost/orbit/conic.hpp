@@ -1,8 +1,8 @@
 #pragma once
 // The osculating Keplerian conic of an inertial state (manual Section VII, "Conic Calculations",
-// p. VII-1): every quantity of that list, computed in numerically robust forms (atan2 and hypot
-// rather than acos, apsis radii from p, anomalies from r and r.v), with the degenerate cases
-// given fixed, documented values (docs/orbit.md section 3):
+// p. VII-1): every quantity of that list, computed in numerically robust forms (atan2 and root
+// sums of squares rather than acos, apsis radii from p, anomalies from r and r.v), with the
+// degenerate cases given fixed, documented values (docs/orbit.md section 3):
 //
 //   circular     e < kCircularEccentricity: argument of perigee 0, true anomaly = argument of
 //                vehicle, perigee direction = the ascending node (e itself is kept).
