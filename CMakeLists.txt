@@ -23,6 +23,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+find_package(NLopt 2.7 REQUIRED)
 
 include(cmake/Warnings.cmake)
 include(cmake/Domains.cmake)

@@ -14,7 +14,7 @@ set(OPENPOST_DOMAIN_GRAPH
   "orbit: core math"
   "dynamics: core math planet atmosphere vehicle guidance orbit"
   "sim: core math integrators planet atmosphere vehicle guidance events orbit dynamics input"
-  "optimize: core math sim"
+  "optimize: core math events sim input"
   "montecarlo: core math sim"
   "input: core math integrators planet atmosphere vehicle guidance"
   "output: core math"

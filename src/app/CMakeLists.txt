@@ -4,9 +4,10 @@ add_executable(openpost
   main.cpp
   commands.cpp
   deck_summary.cpp
-  run_trajectory.cpp)
+  run_trajectory.cpp
+  run_search.cpp)
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_output openpost_warnings
+target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_optimize openpost_output openpost_warnings
                       CLI11::CLI11 fmt::fmt)
 
 # The reference pages of docs/ come from the program's own tables. `cmake --build <dir> --target docs`

@@ -11,6 +11,7 @@
 #include "openpost/core/text.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_reader.hpp"
+#include "run_search.hpp"
 #include "run_trajectory.hpp"
 
 namespace openpost::app {
@@ -38,15 +39,8 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
   const std::optional<input::Deck> deck = read_and_report(deck_path);
   if (!deck) return kExitDeckError;
   try {
-    const int status = run_trajectory(*deck, out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path));
-    if (status != 0) return kExitAborted;
-    if (deck->search) {  // the optimizer is issue 7
-      fmt::print(stderr,
-                 "openpost run: the deck's $SEARCH is not yet available in this version: only the nominal "
-                 "trajectory was flown, nothing was targeted or optimized.\n");
-      return kExitNotConverged;
-    }
-    return kExitDone;
+    const std::filesystem::path dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
+    return deck->search ? run_search(*deck, dir) : run_trajectory(*deck, dir);
   } catch (const std::exception& e) {  // an output that cannot be written
     fmt::print(stderr, "openpost run: {}\n", e.what());
     return kExitAborted;

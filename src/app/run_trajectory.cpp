@@ -87,7 +87,8 @@ std::filesystem::path default_output_dir(const std::filesystem::path& deck_path)
   return dir.replace_extension();
 }
 
-int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir) {
+int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir,
+                   const std::optional<output::SearchRecord>& search) {
   std::vector<output::Column> columns;
   for (VariableId v : printed_variables(deck)) columns.push_back(column_of(deck, v));
   std::filesystem::create_directories(out_dir);
@@ -103,14 +104,19 @@ int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir
   };
   const sim::FlightResult result = sim::fly(deck, &rows, options);
   rows.commit();
-  output::write_file_atomically(out_dir / "summary.json", output::summary_json(summary_of(deck, result, columns)));
+  output::RunSummary summary = summary_of(deck, result, columns);
+  summary.search = search;
+  if (search && !search->converged && summary.status == output::RunStatus::done)
+    summary.status = output::RunStatus::not_converged;
+  output::write_file_atomically(out_dir / "summary.json", output::summary_json(summary));
 
   print_event_table(result, columns, deck.units);
   const bool done = result.end == sim::FlightEnd::final_event;
   fmt::print(done ? stdout : stderr, "{}{}\n", done ? "" : "trajectory aborted: ", result.reason);
   fmt::print("{} steps ({} more while locating events); outputs in {}\n", result.steps, result.trial_steps,
              out_dir.string());
-  return done ? 0 : 4;
+  if (!done) return 4;
+  return search && !search->converged ? 3 : 0;
 }
 
 }  // namespace openpost::app

@@ -3,14 +3,18 @@
 // output folder (DECK.md section 5) and the event table to standard output.
 
 #include <filesystem>
+#include <optional>
 
 #include "openpost/input/deck.hpp"
+#include "openpost/output/run_summary.hpp"
 
 namespace openpost::app {
 
 // The exit status: 0 the final event occurred, 4 the trajectory was aborted (a pseudo-abort or a
-// failure; the outputs hold everything up to it, and why).
-int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir);
+// failure; the outputs hold everything up to it, and why). After a search, `search` is its
+// outcome for summary.json, whose status is then not_converged unless it converged (exit 3).
+int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir,
+                   const std::optional<output::SearchRecord>& search = std::nullopt);
 
 // The default output folder: the deck's path without its extension ("cases/drop.deck" -> "cases/drop").
 [[nodiscard]] std::filesystem::path default_output_dir(const std::filesystem::path& deck_path);

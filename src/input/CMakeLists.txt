@@ -16,6 +16,7 @@ openpost_add_domain(input
     propulsion_settings.cpp
     mass_check.cpp
     search_check.cpp
+    search_definition.cpp
     deck_reader.cpp
     deck_writer.cpp
     environment_settings.cpp

@@ -240,7 +240,7 @@ std::optional<Scalar> Binder::convert(const Value& v, const InputSpec& spec, Dim
       if (const auto ref = parse_input_reference(v.text)) return format_input_reference(*ref);
       std::vector<std::string_view> names;
       for (const InputSpec& s : all_inputs())
-        if (s.group == GroupKind::gendat && s.type == ValueType::real && s.scope != Scope::event) names.push_back(s.name);
+        if (can_be_varied(s)) names.push_back(s.name);
       report(make_diagnostic(msg::kUnknownInputName, v.text), v.loc, key, expectation(spec, dimension, units_),
              did_you_mean(nearest_name(reference_name(v.text), names)));
       return std::nullopt;

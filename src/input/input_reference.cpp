@@ -21,11 +21,15 @@ std::string reference_name(std::string_view text) {
   return to_upper(trim(text.substr(0, text.find('('))));
 }
 
+bool can_be_varied(const InputSpec& spec) {
+  return spec.group == GroupKind::gendat && spec.type == ValueType::real && spec.name != "EVENT";
+}
+
 std::optional<InputReference> parse_input_reference(std::string_view text) {
   const std::optional<InputId> id = find_input(GroupKind::gendat, reference_name(text));
   if (!id) return std::nullopt;
   const InputSpec& spec = input_spec(*id);
-  if (spec.type != ValueType::real || spec.scope == Scope::event) return std::nullopt;
+  if (!can_be_varied(spec)) return std::nullopt;
 
   std::vector<std::size_t> subscripts;
   if (const std::size_t open = text.find('('); open != std::string_view::npos) {

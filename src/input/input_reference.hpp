@@ -16,7 +16,11 @@ struct InputReference {
   std::size_t element = 1;  // 1-based, Fortran order for 2-D inputs
 };
 
-// The reference `text` names, or nullopt if it is malformed or names no real $GENDAT input
+// Whether a search may vary the input (INDVR): a real $GENDAT input, event inputs such as an
+// event's criterion VALUE or impulse DELV included; not the event number EVENT itself.
+[[nodiscard]] bool can_be_varied(const InputSpec& spec);
+
+// The reference `text` names, or nullopt if it is malformed or names no input a search may vary
 // (or an element the input does not have).
 [[nodiscard]] std::optional<InputReference> parse_input_reference(std::string_view text);
 

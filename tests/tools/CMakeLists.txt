@@ -50,6 +50,9 @@ openpost_cli_test(run_example_shuttle_entry 0 "final event 2 at t = 2247.5" run
   ${PROJECT_SOURCE_DIR}/examples/shuttle_entry.deck -o ${run_dir}/shuttle_entry)
 openpost_cli_test(run_example_jet_cruise 0 "final event 2 at t = 7200 s" run
   ${PROJECT_SOURCE_DIR}/examples/jet_cruise.deck -o ${run_dir}/jet_cruise)
+# The search example converges to the first Hohmann impulse (tests/unit/optimize checks the value).
+openpost_cli_test(run_example_transfer_burn_search 0 "search converged" run
+  ${PROJECT_SOURCE_DIR}/examples/transfer_burn_search.deck -o ${run_dir}/transfer_burn_search)
 set(run_decks ${PROJECT_SOURCE_DIR}/tests/decks/run)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)

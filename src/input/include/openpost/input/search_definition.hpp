@@ -1,0 +1,59 @@
+#pragma once
+// The $SEARCH problem of a validated deck (DECK.md section 4) in the deck's own terms: which
+// element of which event's input each independent variable is, which variable at which event each
+// constraint and the cost are. The search (src/optimize) turns it into its problem; set_input
+// changes a deck the way an independent variable does.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "openpost/core/variables.hpp"
+#include "openpost/input/deck.hpp"
+
+namespace openpost::input {
+
+struct SearchIndependent {
+  std::string name;  // as INDVR writes it, canonical: 'PITPC(2)'
+  double event = 1.0;     // INDPH(i)
+  std::size_t phase = 0;  // index into Deck::phases of that event
+  InputId input{};
+  std::size_t element = 1;
+  double start_si = 0.0;                 // U(i), or the deck's value
+  std::optional<double> perturbation_si;  // PERT(i)
+  Dimension dimension = Dimension::dimensionless;
+};
+
+struct SearchDependent {
+  VariableId variable{};
+  double event = 0.0;  // DEPPH(j)
+  double target_si = 0.0;
+  std::optional<double> tolerance_si;  // DEPTL(j)
+  int type = 0;                        // IDEPVR(j): 0 equality, 1 >=, -1 <=
+};
+
+struct SearchCost {
+  VariableId variable{};
+  double event = 0.0;  // OPTPH
+  bool maximize = false;
+  double scale = 1.0;  // WOPT
+};
+
+struct SearchDefinition {
+  std::string method;  // SRCHM, upper case
+  std::size_t max_iterations = 20;
+  std::vector<SearchIndependent> independents;
+  std::vector<SearchDependent> constraints;
+  std::optional<SearchCost> cost;  // none: targeting only
+};
+
+// The deck's $SEARCH (the deck must have one; the deck reader has checked it).
+[[nodiscard]] SearchDefinition search_definition(const Deck& deck);
+
+// Sets element `element` of input `input` of the event of phases[phase] to `value_si`, as if its
+// $GENDAT group had said so, and carries it into the later phases (Phase::inputs) that do not set
+// it themselves.
+void set_input(Deck& deck, std::size_t phase, InputId input, std::size_t element, double value_si);
+
+}  // namespace openpost::input

@@ -1,0 +1,81 @@
+#include "openpost/input/search_definition.hpp"
+
+#include "input_reference.hpp"
+
+namespace openpost::input {
+namespace {
+
+std::size_t element_count(const InputSet& values, InputId id) {
+  const InputValue* v = values.find(id);
+  return v ? v->elements.size() : 0;
+}
+
+std::size_t phase_index(const Deck& deck, double event) {
+  for (std::size_t k = 0; k < deck.phases.size(); ++k)
+    if (deck.phases[k].event_number == event) return k;
+  return 0;  // the reader has refused a search on an event the deck does not have
+}
+
+}  // namespace
+
+SearchDefinition search_definition(const Deck& deck) {
+  const InputSet& s = *deck.search;
+  SearchDefinition d;
+  d.method = s.text(input_id("SRCHM")).value_or("PGA");
+  d.max_iterations = static_cast<std::size_t>(s.integer(input_id("MAXITR")).value_or(20));
+  for (std::size_t i = 1; i <= element_count(s, input_id("INDVR")); ++i) {
+    const std::optional<std::string> text = s.text(input_id("INDVR"), i);
+    if (!text) continue;
+    const std::optional<InputReference> ref = parse_input_reference(*text);
+    if (!ref) continue;  // refused by the reader
+    SearchIndependent v;
+    v.name = format_input_reference(*ref);
+    v.event = s.real(input_id("INDPH"), i).value_or(1.0);
+    v.phase = phase_index(deck, v.event);
+    v.input = ref->input;
+    v.element = ref->element;
+    v.dimension = deck.phases[v.phase].inputs.dimension_of(ref->input, ref->element);
+    // U and PERT are bound in the dimension of the input INDVR names; one whose dimension comes
+    // from another input of its event (VALUE from CRITR) is known only here, so they are still
+    // in deck units and are converted now.
+    const bool from_event = !input_spec(ref->input).dimension_from.input.empty();
+    const auto si = [&](std::optional<double> x) -> std::optional<double> {
+      if (!x || !from_event) return x;
+      return to_si(*x, v.dimension, deck.units);
+    };
+    v.start_si = si(s.real(input_id("U"), i))
+                     .value_or(deck.phases[v.phase].inputs.real(ref->input, ref->element).value_or(0.0));
+    v.perturbation_si = si(s.real(input_id("PERT"), i));
+    d.independents.push_back(std::move(v));
+  }
+  for (std::size_t j = 1; j <= element_count(s, input_id("DEPVR")); ++j) {
+    const std::optional<VariableId> variable = s.variable(input_id("DEPVR"), j);
+    if (!variable) continue;
+    d.constraints.push_back({.variable = *variable,
+                             .event = s.real(input_id("DEPPH"), j).value_or(1.0),
+                             .target_si = s.real(input_id("DEPVAL"), j).value_or(0.0),
+                             .tolerance_si = s.real(input_id("DEPTL"), j),
+                             .type = static_cast<int>(s.integer(input_id("IDEPVR"), j).value_or(0))});
+  }
+  if (const std::optional<VariableId> cost = s.variable(input_id("OPTVAR")))
+    d.cost = SearchCost{.variable = *cost,
+                        .event = s.real(input_id("OPTPH")).value_or(1.0),
+                        .maximize = s.text(input_id("OPT")).value_or("MIN") == "MAX",
+                        .scale = s.real(input_id("WOPT")).value_or(1.0)};
+  return d;
+}
+
+void set_input(Deck& deck, std::size_t phase, InputId input, std::size_t element, double value_si) {
+  InputSet& own = deck.phases[phase].own_inputs;
+  InputValue value = own.find(input) ? *own.find(input) : InputValue{};
+  if (value.elements.size() < element) value.elements.resize(element);
+  value.elements[element - 1] = value_si;
+  own.set(input, std::move(value));
+  // Phase::inputs again from this phase on: its own over the previous phase's (deck order).
+  for (std::size_t k = phase; k < deck.phases.size(); ++k) {
+    deck.phases[k].inputs = deck.phases[k].own_inputs;
+    if (k > 0) deck.phases[k].inputs.carry(deck.phases[k - 1].inputs);
+  }
+}
+
+}  // namespace openpost::input

@@ -1,0 +1,67 @@
+#pragma once
+// The nonlinear program of manual Section VIII (Eqs. VIII-1 to VIII-8), as the search methods see
+// it: choose the independent variables u to minimize (or maximize) the cost F(u) subject to
+// constraints on dependent variables c_j(u), each an equality or an inequality met to a
+// tolerance. The trajectory problem of a $SEARCH deck is one model of it (u: deck inputs of
+// given events; F and c: dictionary variables at given events); the test problems of the unit
+// tests are others. Everything is SI; scaling.hpp turns it into the weighted problem the
+// methods work on.
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace openpost::optimize {
+
+// IDEPVR: 0 equality, 1 DEPVR >= DEPVAL, -1 DEPVR <= DEPVAL.
+enum class ConstraintKind { equal, at_least, at_most };
+
+enum class Sense { minimize, maximize };
+
+struct IndependentVariable {
+  std::string name;           // for messages and summaries, e.g. "PITPC(2) of event 2"
+  double start = 0.0;         // U(i)
+  double perturbation = 0.0;  // PERT(i): the finite-difference step, > 0
+  std::optional<double> lower;
+  std::optional<double> upper;
+};
+
+struct Constraint {
+  std::string name;  // e.g. "ALTP at event 6"
+  ConstraintKind kind = ConstraintKind::equal;
+  double target = 0.0;     // DEPVAL(j)
+  double tolerance = 0.0;  // DEPTL(j), > 0: met when within it of the target (or on the right side)
+};
+
+struct ProblemSpec {
+  std::vector<IndependentVariable> variables;
+  std::vector<Constraint> constraints;
+  std::optional<std::string> cost;  // the cost's name (OPTVAR); none: targeting only
+  Sense sense = Sense::minimize;
+  double cost_scale = 1.0;  // WOPT, > 0: chosen so that the weighted cost is about 1
+};
+
+// One evaluation of the model at u: the cost and every constraint's dependent variable, raw;
+// or why there is none (a trajectory that aborted, say).
+struct Evaluation {
+  double cost = 0.0;
+  std::vector<double> constraint_values;
+  std::optional<std::string> failure;
+};
+
+// What the search drives. evaluate() must be safe to call from several threads at once (the
+// perturbed evaluations of a sensitivity may run in parallel) and deterministic.
+class Model {
+ public:
+  Model() = default;
+  Model(const Model&) = default;
+  Model& operator=(const Model&) = default;
+  Model(Model&&) = default;
+  Model& operator=(Model&&) = default;
+  virtual ~Model() = default;
+
+  [[nodiscard]] virtual Evaluation evaluate(std::span<const double> u) const = 0;
+};
+
+}  // namespace openpost::optimize

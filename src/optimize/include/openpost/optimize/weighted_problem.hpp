@@ -1,0 +1,61 @@
+#pragma once
+// The weighted problem (scaling.hpp) of a model, evaluated at scaled points w, and its first
+// derivatives by differences of perturbed evaluations (the manual's sensitivities: the search
+// has no analytic derivatives of a trajectory). Every search method works on this.
+
+#include <atomic>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "openpost/core/linear_algebra.hpp"
+#include "openpost/optimize/problem.hpp"
+#include "openpost/optimize/scaling.hpp"
+
+namespace openpost::optimize {
+
+// The weighted cost P and constraints g at w, with the model's raw values; or the failure.
+struct WeightedPoint {
+  std::vector<double> w;
+  double cost = 0.0;               // P (0 when targeting only)
+  std::vector<double> constraints;  // g_j
+  Evaluation raw;                   // the model's own values
+  [[nodiscard]] bool ok() const { return !raw.failure; }
+};
+
+enum class DifferenceScheme {
+  forward,  // (f(w + h e_i) - f(w)) / h: one evaluation per variable
+  central,  // (f(w + h e_i) - f(w - h e_i)) / 2h: two, second-order accurate
+};
+
+// dP/dw and dg/dw (rows: constraints, columns: variables) at a point.
+struct Sensitivities {
+  Eigen::VectorXd cost_gradient;
+  Eigen::MatrixXd jacobian;
+  std::optional<std::string> failure;  // a perturbed evaluation failed: which, and why
+};
+
+class WeightedProblem {
+ public:
+  WeightedProblem(const Model& model, const ProblemSpec& spec);
+
+  [[nodiscard]] const Scaling& scaling() const { return scaling_; }
+  [[nodiscard]] std::size_t variable_count() const { return scaling_.spec().variables.size(); }
+  [[nodiscard]] std::size_t constraint_count() const { return scaling_.spec().constraints.size(); }
+  [[nodiscard]] std::vector<double> start() const;  // the scaled starting point
+
+  [[nodiscard]] WeightedPoint evaluate(std::span<const double> w) const;
+  [[nodiscard]] Sensitivities sensitivities(const WeightedPoint& at, DifferenceScheme scheme) const;
+
+  // Model evaluations so far (nominal and perturbed).
+  [[nodiscard]] std::size_t evaluations() const { return evaluations_.load(); }
+
+ private:
+  const Model& model_;
+  Scaling scaling_;
+  mutable std::atomic<std::size_t> evaluations_{0};
+};
+
+}  // namespace openpost::optimize

@@ -1,0 +1,92 @@
+#include "openpost/optimize/trajectory_model.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "openpost/events/criterion_tolerance.hpp"
+#include "openpost/sim/flight.hpp"
+
+namespace openpost::optimize {
+namespace {
+
+// A value of the trajectory's event `event`, its first occurrence; or why there is none.
+std::optional<double> at_event(const sim::FlightResult& result, double event, VariableId variable,
+                               std::optional<std::string>& failure) {
+  const auto it = std::ranges::find_if(result.events, [&](const sim::EventOccurrence& e) { return e.number == event; });
+  if (it != result.events.end()) return it->values[variable];
+  if (!failure)
+    failure = fmt::format("event {} did not occur ({}), so {} there is not known", event, result.reason,
+                          variable_info(variable).name);
+  return std::nullopt;
+}
+
+ConstraintKind kind_of(int type) {
+  if (type > 0) return ConstraintKind::at_least;
+  if (type < 0) return ConstraintKind::at_most;
+  return ConstraintKind::equal;
+}
+
+}  // namespace
+
+TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition)
+    : deck_(deck), definition_(std::move(definition)) {
+  const sim::FlightResult nominal = sim::fly(deck_, nullptr);
+  max_steps_per_phase_ = std::max<std::size_t>(100'000, 10 * (nominal.steps + nominal.trial_steps));
+}
+
+input::Deck TrajectoryModel::deck_at(std::span<const double> u) const {
+  input::Deck deck = deck_;
+  for (std::size_t i = 0; i < definition_.independents.size(); ++i) {
+    const input::SearchIndependent& v = definition_.independents[i];
+    input::set_input(deck, v.phase, v.input, v.element, u[i]);
+  }
+  return deck;
+}
+
+Evaluation TrajectoryModel::evaluate(std::span<const double> u) const {
+  sim::FlightOptions options;
+  options.max_steps_per_phase = max_steps_per_phase_;
+  const sim::FlightResult result = sim::fly(deck_at(u), nullptr, options);
+  Evaluation e;
+  if (result.end == sim::FlightEnd::failed) {
+    e.failure = fmt::format("the trajectory failed: {}", result.reason);
+    return e;
+  }
+  if (result.end == sim::FlightEnd::aborted) {
+    e.failure = fmt::format("the trajectory was aborted: {}", result.reason);
+    return e;
+  }
+  std::optional<std::string> failure;
+  if (definition_.cost) e.cost = at_event(result, definition_.cost->event, definition_.cost->variable, failure).value_or(0.0);
+  for (const input::SearchDependent& c : definition_.constraints)
+    e.constraint_values.push_back(at_event(result, c.event, c.variable, failure).value_or(0.0));
+  e.failure = failure;
+  return e;
+}
+
+ProblemSpec problem_spec(const input::SearchDefinition& definition) {
+  ProblemSpec spec;
+  for (const input::SearchIndependent& v : definition.independents) {
+    spec.variables.push_back({.name = fmt::format("{} of event {}", v.name, v.event),
+                              .start = v.start_si,
+                              .perturbation = v.perturbation_si.value_or(1e-6 * std::max(std::abs(v.start_si), 1.0)),
+                              .lower = {},
+                              .upper = {}});
+  }
+  for (const input::SearchDependent& c : definition.constraints)
+    spec.constraints.push_back({.name = fmt::format("{} at event {}", variable_info(c.variable).name, c.event),
+                                .kind = kind_of(c.type),
+                                .target = c.target_si,
+                                .tolerance = c.tolerance_si.value_or(events::default_criterion_tolerance(c.variable))});
+  if (definition.cost) {
+    spec.cost = fmt::format("{} at event {}", variable_info(definition.cost->variable).name, definition.cost->event);
+    spec.sense = definition.cost->maximize ? Sense::maximize : Sense::minimize;
+    spec.cost_scale = definition.cost->scale;
+  }
+  return spec;
+}
+
+}  // namespace openpost::optimize

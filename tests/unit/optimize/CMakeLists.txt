@@ -1,0 +1,5 @@
+openpost_add_unit_tests(optimize
+  scaling_test.cpp
+  slsqp_test.cpp
+  trajectory_search_test.cpp
+)
