@@ -39,6 +39,11 @@ const InputValue* InputSet::find(InputId id) const {
   return v ? &*v : nullptr;
 }
 
+std::size_t InputSet::element_count(InputId id) const {
+  const InputValue* v = find(id);
+  return v ? v->elements.size() : 0;
+}
+
 const Scalar* InputSet::element(InputId id, std::size_t element) const {
   const InputValue* v = find(id);
   if (!v || element == 0 || element > v->elements.size() || !v->elements[element - 1]) return nullptr;

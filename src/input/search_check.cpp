@@ -13,11 +13,6 @@ namespace msg = messages;
 
 namespace {
 
-std::size_t element_count(const InputSet& values, InputId id) {
-  const InputValue* v = values.find(id);
-  return v ? v->elements.size() : 0;
-}
-
 const Phase* phase_at(const std::vector<Phase>& phases, double number) {
   for (const Phase& p : phases)
     if (p.event_number == number) return &p;
@@ -54,7 +49,7 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
   constexpr InputId kIndependent = input_id("INDVR");
   constexpr InputId kIndependentEvent = input_id("INDPH");
   constexpr InputId kStart = input_id("U");
-  const std::size_t n_independent = element_count(s, kIndependent);
+  const std::size_t n_independent = s.element_count(kIndependent);
   if (n_independent == 0 && !search.was_assigned(kIndependent))
     report(out, make_diagnostic(msg::kSearchNoVariables), search.loc, "$SEARCH",
            "INDVR = '<input>', ... with INDPH = <event>, ...");
@@ -62,6 +57,10 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
     const Scalar* name = s.element(kIndependent, i);
     if (!name) continue;
     check_partner(kIndependent, kIndependentEvent, i);
+    const std::optional<double> lower = s.real(input_id("UMIN"), i), upper = s.real(input_id("UMAX"), i);
+    if (lower && upper && *lower > *upper)
+      report(out, make_diagnostic(msg::kSearchBoundsCrossed, i, i, i), loc_of(input_id("UMIN")), key(input_id("UMIN"), i),
+             fmt::format("UMIN({}) <= UMAX({})", i, i));
     const Phase* phase = check_event(kIndependentEvent, i);
     const auto ref = parse_input_reference(std::get<std::string>(*name));
     if (!phase || !ref) continue;
@@ -79,7 +78,7 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
   constexpr InputId kConstraint = input_id("DEPVR");
   constexpr InputId kConstraintEvent = input_id("DEPPH");
   constexpr InputId kTarget = input_id("DEPVAL");
-  for (std::size_t j = 1; j <= element_count(s, kConstraint); ++j) {
+  for (std::size_t j = 1; j <= s.element_count(kConstraint); ++j) {
     if (!s.element(kConstraint, j)) continue;
     check_partner(kConstraint, kConstraintEvent, j);
     check_partner(kConstraint, kTarget, j);

@@ -5,11 +5,6 @@
 namespace openpost::input {
 namespace {
 
-std::size_t element_count(const InputSet& values, InputId id) {
-  const InputValue* v = values.find(id);
-  return v ? v->elements.size() : 0;
-}
-
 std::size_t phase_index(const Deck& deck, double event) {
   for (std::size_t k = 0; k < deck.phases.size(); ++k)
     if (deck.phases[k].event_number == event) return k;
@@ -23,7 +18,7 @@ SearchDefinition search_definition(const Deck& deck) {
   SearchDefinition d;
   d.method = s.text(input_id("SRCHM")).value_or("PGA");
   d.max_iterations = static_cast<std::size_t>(s.integer(input_id("MAXITR")).value_or(20));
-  for (std::size_t i = 1; i <= element_count(s, input_id("INDVR")); ++i) {
+  for (std::size_t i = 1; i <= s.element_count(input_id("INDVR")); ++i) {
     const std::optional<std::string> text = s.text(input_id("INDVR"), i);
     if (!text) continue;
     const std::optional<InputReference> ref = parse_input_reference(*text);
@@ -35,7 +30,7 @@ SearchDefinition search_definition(const Deck& deck) {
     v.input = ref->input;
     v.element = ref->element;
     v.dimension = deck.phases[v.phase].inputs.dimension_of(ref->input, ref->element);
-    // U and PERT are bound in the dimension of the input INDVR names; one whose dimension comes
+    // U, PERT, UMIN and UMAX are bound in the dimension of the input INDVR names; one whose dimension comes
     // from another input of its event (VALUE from CRITR) is known only here, so they are still
     // in deck units and are converted now.
     const bool from_event = !input_spec(ref->input).dimension_from.input.empty();
@@ -46,9 +41,11 @@ SearchDefinition search_definition(const Deck& deck) {
     v.start_si = si(s.real(input_id("U"), i))
                      .value_or(deck.phases[v.phase].inputs.real(ref->input, ref->element).value_or(0.0));
     v.perturbation_si = si(s.real(input_id("PERT"), i));
+    v.lower_si = si(s.real(input_id("UMIN"), i));
+    v.upper_si = si(s.real(input_id("UMAX"), i));
     d.independents.push_back(std::move(v));
   }
-  for (std::size_t j = 1; j <= element_count(s, input_id("DEPVR")); ++j) {
+  for (std::size_t j = 1; j <= s.element_count(input_id("DEPVR")); ++j) {
     const std::optional<VariableId> variable = s.variable(input_id("DEPVR"), j);
     if (!variable) continue;
     d.constraints.push_back({.variable = *variable,

@@ -73,8 +73,8 @@ ProblemSpec problem_spec(const input::SearchDefinition& definition) {
     spec.variables.push_back({.name = fmt::format("{} of event {}", v.name, v.event),
                               .start = v.start_si,
                               .perturbation = v.perturbation_si.value_or(1e-6 * std::max(std::abs(v.start_si), 1.0)),
-                              .lower = {},
-                              .upper = {}});
+                              .lower = v.lower_si,
+                              .upper = v.upper_si});
   }
   for (const input::SearchDependent& c : definition.constraints)
     spec.constraints.push_back({.name = fmt::format("{} at event {}", variable_info(c.variable).name, c.event),

@@ -82,19 +82,35 @@ $SEARCH SRCHM = 'SLSQP', MAXITR = 50, OPT = 'MIN', OPTVAR = 'VIDEAL', OPTPH = 3,
   EXPECT_GE(r.final_values.constraint_values[0], kR2 - kRe - 1.0);
 }
 
+TEST(TrajectorySearch, AnUpperBoundHoldsTheVariable) {
+  // Maximize the apogee altitude with DELV <= UMAX = 2000 m/s: the optimum is on the bound.
+  const input::Deck deck = read(orbit(3) + R"(
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 1500.0, ISPDV = 300.0 $END
+$GENDAT EVENT = 3, CRITR = 'TDURP', VALUE = 60.0 $END
+$SEARCH SRCHM = 'SLSQP', MAXITR = 30, OPT = 'MAX', OPTVAR = 'ALTA', OPTPH = 2, WOPT = 1.0E-7,
+        INDVR = 'DELV', INDPH = 2, PERT = 0.01, UMAX = 2000.0 $END
+)");
+  const TrajectoryModel model(deck, input::search_definition(deck));
+  const SearchResult r = search(model);
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_DOUBLE_EQ(r.u[0], 2000.0);
+}
+
 TEST(TrajectorySearch, ValueOfAnEventCriterionTakesTheCriterionsUnits) {
   // U and PERT of 'VALUE' are in the unit of its event's CRITR (TRUAN: degrees).
   const input::Deck deck = read(orbit(4) + R"(
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2400.0, ISPDV = 300.0 $END
 $GENDAT EVENT = 3, CRITR = 'TRUAN', VALUE = 170.0 $END
 $GENDAT EVENT = 4, CRITR = 'TDURP', VALUE = 60.0 $END
-$SEARCH SRCHM = 'SLSQP', INDVR = 'VALUE', INDPH = 3, U = 175.0, PERT = 0.5,
+$SEARCH SRCHM = 'SLSQP', INDVR = 'VALUE', INDPH = 3, U = 175.0, PERT = 0.5, UMIN = 160.0, UMAX = 200.0,
         DEPVR = 'ALTA', DEPPH = 4, DEPVAL = 35786033.0, DEPTL = 10.0 $END
 )");
   const input::SearchDefinition d = input::search_definition(deck);
   ASSERT_EQ(d.independents.size(), 1u);
   EXPECT_NEAR(d.independents[0].start_si, 175.0 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_NEAR(*d.independents[0].perturbation_si, 0.5 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_NEAR(*d.independents[0].lower_si, 160.0 * std::numbers::pi / 180.0, 1e-15);
+  EXPECT_NEAR(*d.independents[0].upper_si, 200.0 * std::numbers::pi / 180.0, 1e-15);
   EXPECT_EQ(d.independents[0].event, 3.0);
 }
 

@@ -38,6 +38,8 @@ class InputSet {
 
   [[nodiscard]] const InputValue* find(InputId id) const;
   [[nodiscard]] bool has(InputId id) const { return find(id) != nullptr; }
+  // How many elements the input holds (the highest set, for an array); 0 when absent.
+  [[nodiscard]] std::size_t element_count(InputId id) const;
   // Whether the group of this phase set it (false: carried over, or absent).
   [[nodiscard]] bool set_here(InputId id) const { return set_here_[index(id)]; }
 

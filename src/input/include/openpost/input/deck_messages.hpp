@@ -87,6 +87,8 @@ inline constexpr MessageSpec kSearchNoSuchEvent{"SEARCH_NO_SUCH_EVENT", S::error
 inline constexpr MessageSpec kSearchNoObjective{"SEARCH_OBJECTIVE_INCOMPLETE", S::error, "{} is set but {} is not"};
 inline constexpr MessageSpec kSearchNoStartValue{"SEARCH_NO_START_VALUE", S::error,
                                                  "INDVR({}) = '{}' has no value at event {} and no U({}) is given"};
+inline constexpr MessageSpec kSearchBoundsCrossed{"SEARCH_BOUNDS_CROSSED", S::error,
+                                                  "UMIN({}) is above UMAX({}): INDVR({}) has no allowed value"};
 inline constexpr MessageSpec kSearchInputNotAtEvent{"SEARCH_INPUT_NOT_AT_EVENT", S::error,
                                                     "INDVR({}) = '{}' is set only in the first $GENDAT, not at event {}"};
 
@@ -102,7 +104,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kAeroReferenceAreaMissing, kJettisonTwice, kJettisonEventMissing, kJettisonEventInvalid,
     kImpulseGivenTwice, kImpulseIspMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
-    kSearchInputNotAtEvent,
+    kSearchInputNotAtEvent, kSearchBoundsCrossed,
 });
 
 }  // namespace openpost::input::messages

@@ -195,6 +195,10 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
         .about("search", "starting value of INDVR(i) (default: the deck's value)"),
     real_input("PERT").in(G::search).at(S::group).dimension_of("INDVR").array(kMaxSearchVariables)
         .about("search", "finite-difference perturbation of INDVR(i)"),
+    real_input("UMIN").in(G::search).at(S::group).dimension_of("INDVR").array(kMaxSearchVariables)
+        .about("search", "lower bound of INDVR(i) (OpenPOST name; none when not given)"),
+    real_input("UMAX").in(G::search).at(S::group).dimension_of("INDVR").array(kMaxSearchVariables)
+        .about("search", "upper bound of INDVR(i) (OpenPOST name; none when not given)"),
     typed_input("DEPVR", V::variable).in(G::search).at(S::group).array(kMaxSearchVariables)
         .about("search", "constraint variables"),
     real_input("DEPPH").in(G::search).at(S::group).array(kMaxSearchVariables)

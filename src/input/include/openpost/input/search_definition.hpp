@@ -22,6 +22,8 @@ struct SearchIndependent {
   std::size_t element = 1;
   double start_si = 0.0;                 // U(i), or the deck's value
   std::optional<double> perturbation_si;  // PERT(i)
+  std::optional<double> lower_si;         // UMIN(i)
+  std::optional<double> upper_si;         // UMAX(i)
   Dimension dimension = Dimension::dimensionless;
 };
 
