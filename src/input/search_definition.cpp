@@ -5,10 +5,9 @@
 namespace openpost::input {
 namespace {
 
+// The index of the event's phase (the reader has refused a search on an event the deck does not have).
 std::size_t phase_index(const Deck& deck, double event) {
-  for (std::size_t k = 0; k < deck.phases.size(); ++k)
-    if (deck.phases[k].event_number == event) return k;
-  return 0;  // the reader has refused a search on an event the deck does not have
+  return static_cast<std::size_t>(deck.find_phase(event) - deck.phases.data());
 }
 
 }  // namespace

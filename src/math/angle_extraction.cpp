@@ -60,15 +60,10 @@ RelativeEulerAngles relative_euler_from_C_BG(const Mat3& C) {
 }
 
 AerodynamicAngles aerodynamic_from_C_BA(const Mat3& C) {
-  AerodynamicAngles a;  // inverse of Eq. III-9: C = R_y(alpha) R_z(-beta) R_x(bank)
-  const Angle sideslip = angle_of(norm_of(C(0, 0), C(2, 0)), C(1, 0));
-  const Angle attack = angle_of(C(0, 0), C(2, 0));
-  const Mat3 R_x = elementary_rotation(Axis::z, {.cos = sideslip.cs.cos, .sin = -sideslip.cs.sin}).transpose() *
-                   elementary_rotation(Axis::y, attack.cs).transpose() * C;
-  a.sideslip_rad = sideslip.rad;
-  a.attack_rad = attack.rad;
-  a.bank_rad = std::atan2(R_x(1, 2), R_x(1, 1));
-  return a;
+  // The inverse of Eq. III-9, C = R_y(alpha) R_z(-beta) R_x(bank): the inertial Euler sequence of
+  // Eq. VII-9 with the middle angle negated (atan2 is odd, so the same angles to the bit).
+  const InertialEulerAngles e = inertial_euler_from_C_BL(C);
+  return {.bank_rad = e.roll_rad, .sideslip_rad = -e.yaw_rad, .attack_rad = e.pitch_rad};
 }
 
 AerodynamicAngles aerodynamic_from_attitude(const Mat3& C_BG, double azimuth_A_rad,
