@@ -3,12 +3,14 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "openpost/core/units.hpp"
 #include "openpost/input/search_definition.hpp"
-#include "openpost/optimize/slsqp.hpp"
+#include "openpost/optimize/search.hpp"
 #include "openpost/optimize/trajectory_model.hpp"
 #include "openpost/output/atomic_file.hpp"
 #include "openpost/output/iterations_csv.hpp"
@@ -39,53 +41,80 @@ output::SearchRecord search_record(const input::SearchDefinition& definition, co
   return record;
 }
 
-// The iteration line of standard output: iteration, weighted cost, constraint error in
-// tolerances, step, trajectories so far, and the independent variables in the deck's units.
+// The iteration line of standard output (POST's iteration summary): iteration, weighted cost,
+// constraint error in tolerances, active constraints, the step and its optimization and
+// correction parts in scaled variables, trajectories so far, and the independent variables in
+// the deck's units.
 std::string iteration_line(const optimize::IterationReport& r, const input::SearchDefinition& definition, UnitSystem units) {
-  std::string line = fmt::format("{:>5} {:>16.9g} {:>12.4g} {:>10.3g} {:>6}", r.iteration, r.weighted_cost,
-                                 r.constraint_error, r.step, r.evaluations);
+  std::string line = fmt::format("{:>5} {:>16.9g} {:>11.4g} {:>6} {:>10.3g} {:>10.3g} {:>10.3g} {:>6}", r.iteration,
+                                 r.weighted_cost, r.constraint_error, r.active_constraints, r.step, r.optimization_step,
+                                 r.correction_step, r.evaluations);
   for (std::size_t i = 0; i < r.u.size(); ++i)
     line += fmt::format(" {:>16.9g}", from_si(r.u[i], definition.independents[i].dimension, units));
   return line;
+}
+
+// iterations.csv's header of independent variable i: 'DELV@2[m/s]'.
+std::string independent_header(const input::SearchIndependent& v, UnitSystem units) {
+  const std::string_view unit = deck_unit(v.dimension, units).symbol;
+  return unit.empty() ? fmt::format("{}@{}", v.name, v.event) : fmt::format("{}@{}[{}]", v.name, v.event, unit);
+}
+
+optimize::SearchSettings settings_of(const input::SearchDefinition& d) {
+  optimize::SearchSettings s;
+  s.max_iterations = d.max_iterations;
+  s.differences = d.central_differences ? optimize::DifferenceScheme::central : optimize::DifferenceScheme::forward;
+  s.cost_tolerance = d.cost_tolerance;
+  s.variable_tolerance = d.variable_tolerance;
+  s.optimization_step = d.optimization_step;
+  s.penalty_weight = d.penalty_weight;
+  return s;
 }
 
 }  // namespace
 
 int run_search(const input::Deck& deck, const std::filesystem::path& out_dir) {
   const input::SearchDefinition definition = input::search_definition(deck);
-  if (definition.method != "SLSQP") {
-    const int status = run_trajectory(deck, out_dir);
-    if (status != 0) return status;
-    fmt::print(stderr,
-               "openpost run: SRCHM = '{}' is not yet available in this version (only 'SLSQP' is): the nominal "
-               "trajectory was flown, nothing was targeted or optimized.\n",
-               definition.method);
-    return 3;
-  }
+  const std::optional<optimize::SearchMethod> method = optimize::search_method(definition.method);
+  if (!method) throw std::logic_error("SRCHM '" + definition.method + "' passed the deck check but has no method");
   const optimize::TrajectoryModel model(deck, definition);
   const optimize::ProblemSpec spec = optimize::problem_spec(definition);
 
-  std::string header = fmt::format("{:>5} {:>16} {:>12} {:>10} {:>6}", "iter", "cost", "c_error", "step", "traj");
+  std::string header = fmt::format("{:>5} {:>16} {:>11} {:>6} {:>10} {:>10} {:>10} {:>6}", "iter", "cost", "c_error",
+                                   "active", "step", "opt_step", "corr_step", "traj");
   for (const input::SearchIndependent& v : definition.independents) header += fmt::format(" {:>16}", v.name);
-  fmt::print("search: SLSQP, {} variable(s), {} constraint(s){}\n{}\n", spec.variables.size(), spec.constraints.size(),
-             spec.cost ? fmt::format(", {} {}", spec.sense == optimize::Sense::maximize ? "maximize" : "minimize", *spec.cost)
-                       : std::string(", targeting"),
+  fmt::print("search: {}, {} variable(s), {} constraint(s){}\n{}\n", optimize::method_description(*method),
+             spec.variables.size(), spec.constraints.size(),
+             spec.cost && *method != optimize::SearchMethod::target
+                 ? fmt::format(", {} {}", spec.sense == optimize::Sense::maximize ? "maximize" : "minimize", *spec.cost)
+                 : std::string(", targeting"),
              header);
   std::vector<output::IterationRecord> iterations;
-  optimize::SlsqpSettings settings;
-  settings.max_iterations = definition.max_iterations;
+  optimize::SearchSettings settings = settings_of(definition);
   settings.on_iteration = [&](const optimize::IterationReport& r) {
     fmt::print("{}\n", iteration_line(r, definition, deck.units));
-    iterations.push_back({.iteration = static_cast<int>(r.iteration), .cost = r.weighted_cost,
-                          .constraint_error = r.constraint_error, .step = r.step,
-                          .trajectories = static_cast<int>(r.evaluations)});
+    std::fflush(stdout);
+    output::IterationRecord record{.iteration = static_cast<int>(r.iteration),
+                                   .cost = r.weighted_cost,
+                                   .constraint_error = r.constraint_error,
+                                   .active_constraints = static_cast<int>(r.active_constraints),
+                                   .step = r.step,
+                                   .optimization_step = r.optimization_step,
+                                   .correction_step = r.correction_step,
+                                   .trajectories = static_cast<int>(r.evaluations),
+                                   .independents = {}};
+    for (std::size_t i = 0; i < r.u.size(); ++i)
+      record.independents.push_back(from_si(r.u[i], definition.independents[i].dimension, deck.units));
+    iterations.push_back(std::move(record));
   };
-  const optimize::SearchResult result = optimize::solve_slsqp(model, spec, settings);
+  const optimize::SearchResult result = optimize::solve(*method, model, spec, settings);
   fmt::print("search {}: {} ({} iterations, {} trajectories); constraint error {:.4g} tolerances\n",
              result.converged ? "converged" : "did not converge", result.reason, result.iterations, result.evaluations,
              result.constraint_error);
+  std::vector<std::string> headers;
+  for (const input::SearchIndependent& v : definition.independents) headers.push_back(independent_header(v, deck.units));
   std::filesystem::create_directories(out_dir);
-  output::write_file_atomically(out_dir / "iterations.csv", output::iterations_csv(iterations));
+  output::write_file_atomically(out_dir / "iterations.csv", output::iterations_csv(iterations, headers));
   return run_trajectory(model.deck_at(result.u), out_dir, search_record(definition, result));
 }
 

@@ -17,6 +17,11 @@ SearchDefinition search_definition(const Deck& deck) {
   SearchDefinition d;
   d.method = s.text(input_id("SRCHM")).value_or("PGA");
   d.max_iterations = static_cast<std::size_t>(s.integer(input_id("MAXITR")).value_or(20));
+  d.cost_tolerance = s.real(input_id("COSTTL")).value_or(d.cost_tolerance);
+  d.variable_tolerance = s.real(input_id("INDVTL")).value_or(d.variable_tolerance);
+  d.optimization_step = s.real(input_id("OPTSTP")).value_or(d.optimization_step);
+  d.penalty_weight = s.real(input_id("PENWT")).value_or(d.penalty_weight);
+  d.central_differences = s.text(input_id("DIFFS")).value_or("FORWARD") == "CENTRAL";
   for (std::size_t i = 1; i <= s.element_count(input_id("INDVR")); ++i) {
     const std::optional<std::string> text = s.text(input_id("INDVR"), i);
     if (!text) continue;

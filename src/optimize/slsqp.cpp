@@ -8,7 +8,10 @@
 #include <nlopt.hpp>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include "ray.hpp"
 
 namespace openpost::optimize {
 namespace {
@@ -22,18 +25,11 @@ class Callbacks {
 
   const WeightedPoint& point(const double* x, unsigned n, bool gradient) {
     if (!point_ || !std::equal(x, x + n, point_->w.begin())) {
-      double step = 0.0;
-      for (unsigned i = 0; point_ && i < n; ++i) step += (x[i] - point_->w[i]) * (x[i] - point_->w[i]);
-      point_ = problem_.evaluate(std::vector<double>(x, x + n));
+      WeightedPoint next = problem_.evaluate(std::vector<double>(x, x + n));
       sensitivities_.reset();
       ++iterations_;
-      if (observer_ && point_->ok())
-        observer_(IterationReport{.iteration = iterations_,
-                                  .weighted_cost = point_->cost,
-                                  .constraint_error = problem_.scaling().constraint_error(point_->constraints),
-                                  .step = std::sqrt(step),
-                                  .evaluations = problem_.evaluations(),
-                                  .u = problem_.scaling().physical_variables(point_->w)});
+      if (observer_ && next.ok()) observer_(iteration_report(problem_, iterations_, point_ ? *point_ : next, next));
+      point_ = std::move(next);
     }
     if (point_->raw.failure) fail(*point_->raw.failure);
     if (gradient && !sensitivities_) {
@@ -104,7 +100,7 @@ std::string result_text(nlopt::result r) {
 
 }  // namespace
 
-SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const SlsqpSettings& settings) {
+SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const SearchSettings& settings) {
   const WeightedProblem problem(model, spec);
   const Scaling& scaling = problem.scaling();
   const auto n = static_cast<unsigned>(problem.variable_count());
@@ -129,9 +125,9 @@ SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const Slsq
     opt.add_inequality_mconstraint(constraints, &inequalities, std::vector<double>(inequalities.indices.size(), 1e-2));
   // Targeting only, P is 0 everywhere: the change of the variables ends the search instead.
   if (spec.cost)
-    opt.set_ftol_rel(settings.cost_tolerance);
+    opt.set_ftol_abs(settings.cost_tolerance);
   else
-    opt.set_xtol_rel(settings.variable_tolerance);
+    opt.set_xtol_abs(settings.variable_tolerance);
   opt.set_maxeval(static_cast<int>(settings.max_iterations));
 
   std::vector<double> w = problem.start();

@@ -34,7 +34,7 @@ ConstraintKind kind_of(int type) {
 TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition)
     : deck_(deck), definition_(std::move(definition)) {
   const sim::FlightResult nominal = sim::fly(deck_, nullptr);
-  max_steps_per_phase_ = std::max<std::size_t>(100'000, 10 * (nominal.steps + nominal.trial_steps));
+  max_steps_per_phase_ = std::max<std::size_t>(10'000, 10 * (nominal.steps + nominal.trial_steps));
 }
 
 input::Deck TrajectoryModel::deck_at(std::span<const double> u) const {

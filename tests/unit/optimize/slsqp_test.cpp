@@ -13,9 +13,11 @@ namespace openpost::optimize {
 namespace {
 
 SearchResult solve(const Model& model, const ProblemSpec& spec) {
-  return solve_slsqp(model, spec, SlsqpSettings{.max_iterations = 200, .differences = DifferenceScheme::forward,
-                                                .cost_tolerance = 1e-12, .variable_tolerance = 1e-10,
-                                                .on_iteration = {}});
+  SearchSettings settings;
+  settings.max_iterations = 200;
+  settings.cost_tolerance = 1e-12;
+  settings.variable_tolerance = 1e-10;
+  return solve_slsqp(model, spec, settings);
 }
 
 TEST(Slsqp, Hs71) {

@@ -1,18 +1,19 @@
 // The search on trajectory problems with closed-form answers (docs/optimize.md): a deck's
-// $SEARCH flown by SLSQP. The first impulse of the coplanar transfer from a 300 km circular orbit
+// $SEARCH flown by each method. The first impulse of the coplanar transfer from a 300 km circular orbit
 // to the geostationary radius (benchmark data README section 5: mu = 398600.4418 km^3/s^2,
 // r1 = 6678.137 km, r2 = 42164.17 km), along the velocity (zero angle of attack, no planet
 // rotation): targeted, and optimized under an inequality.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <string>
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/input/search_definition.hpp"
-#include "openpost/optimize/slsqp.hpp"
+#include "openpost/optimize/search.hpp"
 #include "openpost/optimize/trajectory_model.hpp"
 
 namespace openpost::optimize {
@@ -39,61 +40,129 @@ input::Deck read(const std::string& text) {
   return std::move(*deck);
 }
 
-SearchResult search(const TrajectoryModel& model) {
+SearchResult search(const TrajectoryModel& model, SearchMethod method) {
   const input::SearchDefinition& d = model.definition();
-  SlsqpSettings settings;
+  SearchSettings settings;
   settings.max_iterations = d.max_iterations;
-  return solve_slsqp(model, problem_spec(d), settings);
+  settings.cost_tolerance = d.cost_tolerance;
+  settings.variable_tolerance = d.variable_tolerance;
+  const SearchResult r = solve(method, model, problem_spec(d), settings);
+  std::printf("%s: %s; %zu iterations, %zu trajectories\n", std::string(method_description(method)).c_str(),
+              r.reason.c_str(), r.iterations, r.evaluations);
+  return r;
 }
 
-TEST(TrajectorySearch, TargetsTheTransferApogeeWithTheFirstImpulse) {
+std::string method_name(const testing::TestParamInfo<SearchMethod>& info) {
+  switch (info.param) {
+    case SearchMethod::pga: return "PGA";
+    case SearchMethod::target: return "TARGET";
+    case SearchMethod::steepest_descent: return "STEEPEST";
+    case SearchMethod::conjugate_gradient: return "CONJGRAD";
+    case SearchMethod::davidon: return "DAVIDON";
+    case SearchMethod::slsqp: return "SLSQP";
+  }
+  return "unknown";
+}
+
+class Targeting : public testing::TestWithParam<SearchMethod> {};
+class Optimizing : public testing::TestWithParam<SearchMethod> {};
+
+TEST_P(Targeting, TargetsTheTransferApogeeWithTheFirstImpulse) {
   // Targeting only: DELV at event 2 such that the apogee altitude after it is r2 - R_E, to 1 m.
   // ALTA on the event's plus side is the conic of the state just after the impulse (no
   // integration), d ALTA / d dv = 2 a^2 V / mu ~ 2.4e4 s: dv to ~1e-4 m/s; 1e-3 m/s asked.
   const input::Deck deck = read(orbit(3) + R"(
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2300.0, ISPDV = 300.0 $END
 $GENDAT EVENT = 3, CRITR = 'TDURP', VALUE = 60.0 $END
-$SEARCH SRCHM = 'SLSQP', MAXITR = 50, INDVR = 'DELV', INDPH = 2, PERT = 0.01,
+$SEARCH MAXITR = 50, INDVR = 'DELV', INDPH = 2, PERT = 0.01,
         DEPVR = 'ALTA', DEPPH = 2, DEPVAL = 35786033.0, DEPTL = 1.0 $END
 )");
   const TrajectoryModel model(deck, input::search_definition(deck));
-  const SearchResult r = search(model);
+  const SearchResult r = search(model, GetParam());
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_NEAR(r.u[0], kDv1, 1e-3);
   EXPECT_NEAR(r.final_values.constraint_values[0], kR2 - kRe, 1.0);
 }
 
-TEST(TrajectorySearch, TheLeastImpulseThatReachesTheApogeeIsHohmanns) {
+INSTANTIATE_TEST_SUITE_P(TrajectorySearch, Targeting,
+                         testing::Values(SearchMethod::slsqp, SearchMethod::pga, SearchMethod::target), method_name);
+
+TEST_P(Optimizing, TheLeastImpulseThatReachesTheApogeeIsHohmanns) {
   // Minimize the ideal velocity (VIDEAL, the impulse) at the final event subject to an apogee
   // altitude of at least r2 - R_E: the inequality is active at the optimum, the first Hohmann
   // impulse. Started 300 m/s high; dv to 1e-3 m/s as above (the cost is the variable itself).
   const input::Deck deck = read(orbit(3) + R"(
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2700.0, ISPDV = 300.0 $END
 $GENDAT EVENT = 3, CRITR = 'TDURP', VALUE = 60.0 $END
-$SEARCH SRCHM = 'SLSQP', MAXITR = 50, OPT = 'MIN', OPTVAR = 'VIDEAL', OPTPH = 3, WOPT = 0.001,
+$SEARCH MAXITR = 50, OPT = 'MIN', OPTVAR = 'VIDEAL', OPTPH = 3, WOPT = 0.001,
         INDVR = 'DELV', INDPH = 2, PERT = 0.01,
         DEPVR = 'ALTA', DEPPH = 2, DEPVAL = 35786033.0, DEPTL = 1.0, IDEPVR = 1 $END
 )");
   const TrajectoryModel model(deck, input::search_definition(deck));
-  const SearchResult r = search(model);
+  const SearchResult r = search(model, GetParam());
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_NEAR(r.u[0], kDv1, 1e-3);
   EXPECT_NEAR(r.final_values.cost, kDv1, 1e-3);
   EXPECT_GE(r.final_values.constraint_values[0], kR2 - kRe - 1.0);
 }
 
-TEST(TrajectorySearch, AnUpperBoundHoldsTheVariable) {
+class Bounded : public testing::TestWithParam<SearchMethod> {};
+
+TEST_P(Bounded, AnUpperBoundHoldsTheVariable) {
   // Maximize the apogee altitude with DELV <= UMAX = 2000 m/s: the optimum is on the bound.
   const input::Deck deck = read(orbit(3) + R"(
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 1500.0, ISPDV = 300.0 $END
 $GENDAT EVENT = 3, CRITR = 'TDURP', VALUE = 60.0 $END
-$SEARCH SRCHM = 'SLSQP', MAXITR = 30, OPT = 'MAX', OPTVAR = 'ALTA', OPTPH = 2, WOPT = 1.0E-7,
+$SEARCH MAXITR = 30, OPT = 'MAX', OPTVAR = 'ALTA', OPTPH = 2, WOPT = 1.0E-7,
         INDVR = 'DELV', INDPH = 2, PERT = 0.01, UMAX = 2000.0 $END
 )");
   const TrajectoryModel model(deck, input::search_definition(deck));
-  const SearchResult r = search(model);
+  const SearchResult r = search(model, GetParam());
   ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_DOUBLE_EQ(r.u[0], 2000.0);
+}
+
+// A penalty method too: the problem has no constraint, so P2 is the cost.
+INSTANTIATE_TEST_SUITE_P(TrajectorySearch, Bounded,
+                         testing::Values(SearchMethod::slsqp, SearchMethod::pga, SearchMethod::davidon), method_name);
+
+INSTANTIATE_TEST_SUITE_P(TrajectorySearch, Optimizing, testing::Values(SearchMethod::slsqp, SearchMethod::pga),
+                         method_name);
+
+TEST(TrajectorySearch, PgaFindsHohmannsTransferAmongTwoImpulseTransfers) {
+  // From the 300 km circle to the circle r2, two impulses: DELV at event 2 (along the velocity),
+  // then, at the true anomaly VALUE of event 3, DELV pitched by DVINCP. Minimize their total
+  // (VIDEAL at the final event) with the vehicle on the circle r2 just after the second burn:
+  // ALTITO = r2 - R_E (100 m), GAMMAI = 0 (0.001 deg), VELI = sqrt(mu / r2) (0.01 m/s). (Not
+  // ALTA = ALTP = r2 - R_E: apogee and perigee are a (1 +- |e|), which has a kink at the circle.)
+  // Four variables, three constraints. Among coplanar two-impulse transfers between circles with
+  // r2 / r1 = 6.3 < 11.94, Hohmann's is the least (Vallado, Fundamentals of Astrodynamics and
+  // Applications, section 6.3): tangential burns half an orbit apart, dv1 + dv2 = 3892.56 m/s.
+  // Started 10 deg short, 2 % off in each impulse and 2 deg off in the pitch. The cost is flat to
+  // second order in the span, so it is asked to 0.01 deg and the pitch to 0.01 deg; the impulses
+  // to 1e-3 m/s as in the one-impulse problems.
+  std::string text = orbit(4);  // appended to, not concatenated: GCC 12's -Warray-bounds misfires on the latter
+  text += R"(
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2380.0, ISPDV = 300.0 $END
+$GENDAT EVENT = 3, CRITR = 'TRUAN', VALUE = 170.0, DELV = 1440.0, ISPDV = 300.0, DVINCP = 2.0 $END
+$GENDAT EVENT = 4, CRITR = 'TDURP', VALUE = 60.0 $END
+$SEARCH MAXITR = 30, OPT = 'MIN', OPTVAR = 'VIDEAL', OPTPH = 4, WOPT = 2.5E-4,
+        INDVR = 'DELV', 'DELV', 'DVINCP', 'VALUE', INDPH = 2, 3, 3, 3, PERT = 0.01, 0.01, 1.0E-4, 1.0E-4,
+        DEPVR = 'ALTITO', 'GAMMAI', 'VELI', DEPPH = 3, 3, 3, DEPVAL = 35786033.0, 0.0, 3074.6600858105,
+        DEPTL = 100.0, 0.001, 0.01 $END
+)";
+  const input::Deck deck = read(text);
+  const TrajectoryModel model(deck, input::search_definition(deck));
+  const SearchResult r = search(model, SearchMethod::pga);
+  ASSERT_TRUE(r.converged) << r.reason;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  EXPECT_NEAR(r.final_values.cost, kDv1 + kDv2, 2e-3);
+  EXPECT_NEAR(r.u[0], kDv1, 1e-3);
+  EXPECT_NEAR(r.u[1], kDv2, 1e-3);
+  EXPECT_NEAR(r.u[2] * kDeg, 0.0, 0.01);
+  EXPECT_NEAR(r.u[3] * kDeg, 180.0, 0.01);
+  std::printf("two-impulse transfer: dv %.5f m/s (Hohmann %.5f), span %.6f deg, pitch %.6f deg\n", r.final_values.cost,
+              kDv1 + kDv2, r.u[3] * kDeg, r.u[2] * kDeg);
 }
 
 TEST(TrajectorySearch, ValueOfAnEventCriterionTakesTheCriterionsUnits) {

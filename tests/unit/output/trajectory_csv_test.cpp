@@ -66,11 +66,13 @@ TEST(TrajectoryCsv, RowOfTheWrongWidthIsAProgrammingError) {
 }
 
 TEST(IterationsCsv, OneRowPerIteration) {
-  const IterationRecord rows[] = {{0, 1.5, 0.25, 0.0, 1}, {1, 1.25, 1e-7, 0.125, 4}};
-  EXPECT_EQ(iterations_csv(rows),
-            "ITERATION,COST,CONSTRAINT_ERROR,STEP,TRAJECTORIES\n"
-            "0,1.5,0.25,0,1\n"
-            "1,1.25,1e-07,0.125,4\n");
+  const IterationRecord rows[] = {{0, 1.5, 0.25, 2, 0.0, 0.0, 0.0, 1, {2700.0}},
+                                  {1, 1.25, 1e-7, 1, 0.125, 0.1, 0.025, 4, {2425.5}}};
+  const std::string headers[] = {"DELV@2[m/s]"};
+  EXPECT_EQ(iterations_csv(rows, headers),
+            "ITERATION,COST,CONSTRAINT_ERROR,ACTIVE,STEP,OPTIMIZATION_STEP,CORRECTION_STEP,TRAJECTORIES,DELV@2[m/s]\n"
+            "0,1.5,0.25,2,0,0,0,1,2700\n"
+            "1,1.25,1e-07,1,0.125,0.1,0.025,4,2425.5\n");
 }
 
 }  // namespace

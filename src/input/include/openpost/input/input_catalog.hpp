@@ -34,6 +34,7 @@ inline constexpr std::array<std::string_view, 2> kIntegralSpans = {"FLIGHT", "PH
 inline constexpr std::array<std::string_view, 6> kSearchMethods = {"PGA", "TARGET", "STEEPEST", "CONJGRAD",
                                                                    "DAVIDON", "SLSQP"};
 inline constexpr std::array<std::string_view, 2> kOptimizationSenses = {"MAX", "MIN"};
+inline constexpr std::array<std::string_view, 2> kDifferenceSchemes = {"FORWARD", "CENTRAL"};
 inline constexpr std::array<std::string_view, 2> kInterpolations = {"LINEAR", "CUBIC"};
 inline constexpr std::array<std::string_view, 3> kOutsidePolicies = {"ERROR", "CLAMP", "EXTRAPOLATE"};
 
@@ -187,6 +188,16 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     typed_input("OPTVAR", V::variable).in(G::search).at(S::group).about("search", "the variable to optimize"),
     real_input("OPTPH").in(G::search).at(S::group).about("search", "the event at which OPTVAR is taken"),
     real_input("WOPT").in(G::search).at(S::group).above(0.0).defaults("1.0").about("search", "cost scale factor"),
+    real_input("COSTTL").in(G::search).at(S::group).above(0.0).defaults("1.0E-6")
+        .about("search", "convergence: change of the weighted cost over an iteration (Eq. VIII-75; OpenPOST name)"),
+    real_input("INDVTL").in(G::search).at(S::group).above(0.0).defaults("1.0E-5")
+        .about("search", "convergence: length of an iteration's step in the scaled independent variables (Eq. VIII-75; OpenPOST name)"),
+    real_input("OPTSTP").in(G::search).at(S::group).above(0.0).defaults("0.1")
+        .about("search", "length of a first optimization trial, scaled variables (0.1: 10 % under percentage scaling; OpenPOST name)"),
+    real_input("PENWT").in(G::search).at(S::group).above(0.0).defaults("1.0")
+        .about("search", "penalty weight W of P2 = P + W e'e, STEEPEST, CONJGRAD, DAVIDON (Eq. VIII-50; OpenPOST name)"),
+    typed_input("DIFFS", V::choice).in(G::search).at(S::group).one_of(kDifferenceSchemes).defaults("'FORWARD'")
+        .about("search", "sensitivities by forward or central differences (OpenPOST name)"),
     typed_input("INDVR", V::input_name).in(G::search).at(S::group).array(kMaxSearchVariables)
         .about("search", "independent variables: $GENDAT inputs, possibly indexed ('PITPC(2)')"),
     real_input("INDPH").in(G::search).at(S::group).array(kMaxSearchVariables)

@@ -45,6 +45,11 @@ struct SearchCost {
 struct SearchDefinition {
   std::string method;  // SRCHM, upper case
   std::size_t max_iterations = 20;
+  double cost_tolerance = 1e-6;      // COSTTL
+  double variable_tolerance = 1e-5;  // INDVTL
+  double optimization_step = 0.1;    // OPTSTP
+  double penalty_weight = 1.0;       // PENWT
+  bool central_differences = false;  // DIFFS = 'CENTRAL'
   std::vector<SearchIndependent> independents;
   std::vector<SearchDependent> constraints;
   std::optional<SearchCost> cost;  // none: targeting only

@@ -16,6 +16,9 @@ struct IterationReport {
   double weighted_cost = 0.0;
   double constraint_error = 0.0;  // in tolerances
   double step = 0.0;              // |w - w_previous|, scaled variables
+  double optimization_step = 0.0;  // the length of the iteration's optimization step (PGA, penalty methods)
+  double correction_step = 0.0;    // the length of its constraint correction (PGA, TARGET)
+  std::size_t active_constraints = 0;  // active constraints at the iteration's start (PGA, TARGET)
   std::size_t evaluations = 0;    // model evaluations so far
   std::vector<double> u;
 };

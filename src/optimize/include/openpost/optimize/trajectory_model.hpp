@@ -5,7 +5,7 @@
 // each event's plus side (the values with the models of the phase it starts). A trajectory that
 // aborts, fails or misses an event of the problem is a failed evaluation, with the reason. A
 // trial point may move an event out of reach: each phase of a search trajectory may take ten
-// times the steps of the whole nominal trajectory (at least 100 000), not the 20 million of a
+// times the steps of the whole nominal trajectory (at least 10 000), not the 20 million of a
 // single run, so such a point fails in about the nominal's time tens of times over, not minutes.
 
 #include <span>

@@ -1,0 +1,31 @@
+#pragma once
+// How a search method runs ($SEARCH inputs, DECK.md section 4 and docs/optimize.md): shared by
+// every SRCHM; each field says which methods read it.
+
+#include <cstddef>
+
+#include "openpost/optimize/search_result.hpp"
+#include "openpost/optimize/weighted_problem.hpp"
+
+namespace openpost::optimize {
+
+struct SearchSettings {
+  // MAXITR: iterations (PGA, TARGET, the penalty methods); NLopt evaluations (SLSQP).
+  std::size_t max_iterations = 20;
+  DifferenceScheme differences = DifferenceScheme::forward;  // DIFFS
+  // The stopping tolerances of Eq. VIII-75 (COSTTL, INDVTL): the search has converged when every
+  // constraint is met and, across an iteration, the weighted cost changed by less than
+  // cost_tolerance and the scaled variables moved by less than variable_tolerance. SLSQP uses them
+  // as NLopt's absolute tolerances on the same quantities.
+  double cost_tolerance = 1e-6;
+  double variable_tolerance = 1e-5;
+  // OPTSTP: the length, in scaled variables, of the first trial of an optimization step along a
+  // direction without second-order information (PGA's first and every reset direction; steepest
+  // descent and conjugate gradients every time). Under percentage scaling 0.1 is a 10 % change.
+  double optimization_step = 0.1;
+  // PENWT: the weight W of the penalty function P2 = P + W e'e (Eq. VIII-50), e in tolerances.
+  double penalty_weight = 1.0;
+  IterationObserver on_iteration;
+};
+
+}  // namespace openpost::optimize

@@ -1,0 +1,181 @@
+#include "openpost/optimize/line_search.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace openpost::optimize {
+namespace {
+
+// a0 + a1 x + a2 x^2 + a3 x^3 (a3 = 0 for a quadratic).
+using Polynomial = std::array<double, 4>;
+
+double value_of(const Polynomial& a, double x) { return a[0] + x * (a[1] + x * (a[2] + x * a[3])); }
+
+// A condition of a fit: p(x) = value, or p'(x) = value.
+struct Condition {
+  double x;
+  double value;
+  bool slope = false;
+};
+
+// The polynomial of degree (conditions - 1) meeting the conditions: the manual's closed forms
+// (VIII-61, VIII-63, VIII-65, VIII-67) are the solutions of these small linear systems.
+std::optional<Polynomial> fit(std::initializer_list<Condition> conditions) {
+  const auto n = static_cast<Eigen::Index>(conditions.size());
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b(n);
+  Eigen::Index row = 0;
+  for (const Condition& c : conditions) {
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const auto power = static_cast<double>(k);
+      if (!c.slope)
+        a(row, k) = std::pow(c.x, power);
+      else if (k > 0)
+        a(row, k) = power * std::pow(c.x, power - 1.0);
+    }
+    b(row++) = c.value;
+  }
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
+  if (!lu.isInvertible()) return std::nullopt;
+  const Eigen::VectorXd x = lu.solve(b);
+  if (!x.allFinite()) return std::nullopt;
+  Polynomial p{};
+  for (Eigen::Index k = 0; k < n; ++k) p[static_cast<std::size_t>(k)] = x(k);
+  return p;
+}
+
+// The local minimizer of a quadratic or cubic (VIII-62, VIII-64, VIII-66, VIII-68): the root of
+// p' = a1 + 2 a2 x + 3 a3 x^2 where p'' > 0, written -a1 / (a2 + sqrt(a2^2 - 3 a1 a3)) so that it
+// stays accurate as a3 -> 0 (where it becomes -a1 / 2 a2); none where p has no minimum.
+std::optional<double> minimizer(const Polynomial& a) {
+  const double discriminant = a[2] * a[2] - 3.0 * a[1] * a[3];
+  if (discriminant < 0.0) return std::nullopt;
+  const double denominator = a[2] + std::sqrt(discriminant);
+  if (!(denominator > 0.0)) return std::nullopt;
+  const double x = -a[1] / denominator;
+  return std::isfinite(x) ? std::optional(x) : std::nullopt;
+}
+
+class Sequence {
+ public:
+  Sequence(const LineFunction& f, double value_at_0, double max_step, const LineSearchSettings& settings)
+      : f_(f), value_at_0_(value_at_0), max_step_(max_step), settings_(settings) {
+    samples_.emplace_back(0.0, value_at_0);
+  }
+
+  // f at a step kept in (0, max_step]; nothing when it fails.
+  std::optional<double> sample(double step) {
+    ++result_.evaluations;
+    const std::optional<double> value = f_(step);
+    if (!value || !std::isfinite(*value)) {
+      ++result_.failures;
+      return std::nullopt;
+    }
+    samples_.emplace_back(step, *value);
+    return value;
+  }
+  [[nodiscard]] double bounded(double step) const { return std::clamp(step, max_step_ * 1e-12, max_step_); }
+  [[nodiscard]] bool same_step(double a, double b) const {
+    return std::abs(a - b) <= settings_.step_agreement * std::max(std::abs(a), std::abs(b));
+  }
+  [[nodiscard]] bool good_fit(const Polynomial& p, double step, double value) const {
+    return std::abs(value_of(p, step) - value) <= settings_.fit_agreement * std::abs(value_at_0_ - value);
+  }
+  [[nodiscard]] const std::pair<double, double>& lowest() const {
+    return *std::ranges::min_element(samples_, {}, &std::pair<double, double>::second);
+  }
+  // The three samples, in ascending steps, around the first that is lower than the next (VIII-65).
+  [[nodiscard]] std::array<std::pair<double, double>, 3> bracket() const {
+    std::vector<std::pair<double, double>> sorted = samples_;
+    std::ranges::sort(sorted);
+    std::size_t i = 0;
+    while (i + 1 < sorted.size() && sorted[i].second >= sorted[i + 1].second) ++i;
+    const std::size_t first = std::min(i == 0 ? 0 : i - 1, sorted.size() - 3);
+    return {sorted[first], sorted[first + 1], sorted[first + 2]};
+  }
+  // Steps cut by 4 from the smallest tried until f falls below f(0), when nothing has yet.
+  void cut_until_lower(double from) {
+    double step = from;
+    for (std::size_t cut = 0; cut < settings_.max_cuts && lowest().first == 0.0; ++cut) {
+      step /= 4.0;
+      static_cast<void>(sample(step));
+    }
+  }
+  LineSearchResult finish() {
+    std::tie(result_.step, result_.value) = lowest();
+    return result_;
+  }
+  [[nodiscard]] std::size_t sample_count() const { return samples_.size(); }
+
+ private:
+  const LineFunction& f_;
+  double value_at_0_;
+  double max_step_;
+  const LineSearchSettings& settings_;
+  std::vector<std::pair<double, double>> samples_;  // (step, f)
+  LineSearchResult result_;
+};
+
+}  // namespace
+
+LineSearchResult minimize_along_line(const LineFunction& f, double value_at_0, double slope_at_0, double first_step,
+                                     double max_step, const LineSearchSettings& settings) {
+  Sequence s(f, value_at_0, max_step, settings);
+  // The first trial, cut back while it fails.
+  double x0 = s.bounded(first_step);
+  std::optional<double> f0 = s.sample(x0);
+  for (std::size_t cut = 0; !f0 && cut < settings.max_cuts; ++cut) f0 = s.sample(x0 /= 4.0);
+  if (!f0) return s.finish();
+
+  // p1 (VIII-61, VIII-62); without a minimum, the step grows (or shrinks) by 4.
+  const std::optional<Polynomial> p1 = fit({{0.0, value_at_0}, {0.0, slope_at_0, true}, {x0, *f0}});
+  const std::optional<double> m1 = p1 ? minimizer(*p1) : std::nullopt;
+  const double x1 = s.bounded(m1 ? *m1 : (*f0 < value_at_0 ? 4.0 * x0 : x0 / 4.0));
+  if (s.same_step(x1, x0)) return s.finish();
+  const std::optional<double> f1 = s.sample(x1);
+  if (!f1 || (m1 && s.good_fit(*p1, x1, *f1))) {
+    s.cut_until_lower(std::min(x0, x1));
+    return s.finish();
+  }
+
+  // p2 (VIII-63, VIII-64).
+  double last = x1;
+  if (const std::optional<Polynomial> p2 = fit({{0.0, value_at_0}, {0.0, slope_at_0, true}, {x0, *f0}, {x1, *f1}})) {
+    if (const std::optional<double> m2 = minimizer(*p2)) {
+      const double x2 = s.bounded(*m2);
+      if (s.same_step(x2, x1)) return s.finish();
+      const std::optional<double> f2 = s.sample(x2);
+      if (!f2 || s.good_fit(*p2, x2, *f2)) {
+        s.cut_until_lower(std::min(x0, x1));
+        return s.finish();
+      }
+      last = x2;
+    }
+  }
+
+  // p3 (VIII-65, VIII-66) through the three samples around the first local minimum, then p4
+  // (VIII-67, VIII-68) through those and p3's minimizer.
+  const auto [a, b, c] = s.bracket();
+  const std::optional<Polynomial> p3 = fit({{a.first, a.second}, {b.first, b.second}, {c.first, c.second}});
+  const std::optional<double> m3 = p3 ? minimizer(*p3) : std::nullopt;
+  if (m3 && !s.same_step(s.bounded(*m3), last)) {
+    const double x3 = s.bounded(*m3);
+    const std::optional<double> f3 = s.sample(x3);
+    if (f3 && !s.good_fit(*p3, x3, *f3)) {
+      const std::optional<Polynomial> p4 =
+          fit({{a.first, a.second}, {b.first, b.second}, {c.first, c.second}, {x3, *f3}});
+      const std::optional<double> m4 = p4 ? minimizer(*p4) : std::nullopt;
+      if (m4 && !s.same_step(s.bounded(*m4), x3)) static_cast<void>(s.sample(s.bounded(*m4)));
+    }
+  }
+  s.cut_until_lower(std::min(x0, x1));
+  return s.finish();
+}
+
+}  // namespace openpost::optimize

@@ -1,0 +1,76 @@
+#include "ray.hpp"
+
+#include <algorithm>
+#include <utility>
+
+#include "openpost/optimize/line_search.hpp"
+
+namespace openpost::optimize {
+
+Eigen::VectorXd as_vector(std::span<const double> x) {
+  return Eigen::Map<const Eigen::VectorXd>(x.data(), static_cast<Eigen::Index>(x.size()));
+}
+
+RayStep minimize_along_ray(const WeightedProblem& problem, const WeightedPoint& from, const Eigen::VectorXd& direction,
+                           const PointFunction& f, double value_at_0, double slope_at_0, double first_step,
+                           double max_step) {
+  const Scaling& scaling = problem.scaling();
+  std::vector<std::pair<double, WeightedPoint>> points;
+  RayStep step;
+  const LineFunction along = [&](double gamma) -> std::optional<double> {
+    std::vector<double> w = from.w;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      w[i] = std::clamp(w[i] + gamma * direction(static_cast<Eigen::Index>(i)), scaling.scaled_lower(i),
+                        scaling.scaled_upper(i));
+    WeightedPoint p = problem.evaluate(w);
+    if (!p.ok()) {
+      ++step.failures;
+      step.failure = p.raw.failure;
+      return std::nullopt;
+    }
+    const std::optional<double> value = f(p);
+    if (value) points.emplace_back(gamma, std::move(p));
+    return value;
+  };
+  const LineSearchResult best = minimize_along_line(along, value_at_0, slope_at_0, first_step, max_step);
+  if (best.step <= 0.0) return step;
+  const auto it = std::ranges::find(points, best.step, &std::pair<double, WeightedPoint>::first);
+  step.point = std::move(it->second);
+  step.length = (as_vector(step.point->w) - as_vector(from.w)).norm();
+  return step;
+}
+
+bool all_met(const Scaling& scaling, std::span<const double> constraints) {
+  for (std::size_t j = 0; j < constraints.size(); ++j)
+    if (!scaling.met(j, constraints[j])) return false;
+  return true;
+}
+
+SearchResult result_at(const WeightedProblem& problem, const WeightedPoint& point, bool converged, std::string reason,
+                       std::size_t iterations) {
+  SearchResult r;
+  r.converged = converged;
+  r.reason = std::move(reason);
+  r.u = problem.scaling().physical_variables(point.w);
+  r.final_values = point.raw;
+  r.weighted_cost = point.cost;
+  r.constraint_error = problem.scaling().constraint_error(point.constraints);
+  r.iterations = iterations;
+  r.evaluations = problem.evaluations();
+  return r;
+}
+
+IterationReport iteration_report(const WeightedProblem& problem, std::size_t iteration, const WeightedPoint& previous,
+                                 const WeightedPoint& point) {
+  return IterationReport{.iteration = iteration,
+                         .weighted_cost = point.cost,
+                         .constraint_error = problem.scaling().constraint_error(point.constraints),
+                         .step = (as_vector(point.w) - as_vector(previous.w)).norm(),
+                         .optimization_step = 0.0,
+                         .correction_step = 0.0,
+                         .active_constraints = 0,
+                         .evaluations = problem.evaluations(),
+                         .u = problem.scaling().physical_variables(point.w)};
+}
+
+}  // namespace openpost::optimize
