@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <span>
+#include <string>
 #include <vector>
 
 #include "openpost/optimize/pga.hpp"
@@ -73,6 +75,39 @@ TEST(Pga, TargetingMeetsTheConstraintsAndIgnoresTheCost) {
   EXPECT_NEAR(r.final_values.constraint_values[1], 40.0, 1e-6);
   EXPECT_GE(r.final_values.constraint_values[0], 25.0 - 1e-6);
   std::printf("HS71 targeting: %zu iterations, %zu evaluations\n", r.iterations, r.evaluations);
+}
+
+TEST(Pga, FailedTrialsCutTheStepInsteadOfEndingTheSearch) {
+  // Rosenbrock's valley in the disk, with the model failing (as a trajectory that never reaches
+  // its event) wherever x > 0.8: the optimum (0.786, 0.618) is just inside. Trial points beyond
+  // it fail and are cut back; the search still ends at the optimum.
+  class FailingBeyond final : public Model {
+   public:
+    [[nodiscard]] Evaluation evaluate(std::span<const double> x) const override {
+      if (x[0] > 0.8) return {.cost = 0.0, .constraint_values = {}, .failure = "event 3 never reached"};
+      ++evaluated_;
+      return test::RosenbrockDisk().evaluate(x);
+    }
+    mutable std::size_t evaluated_ = 0;
+  };
+  const FailingBeyond model;
+  const SearchResult r = solve_pga(model, test::RosenbrockDisk::spec(1e-8), settings(200));
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_NEAR(r.final_values.cost, 0.045674808719500229, 0.0457 * 1e-6);
+  EXPECT_GT(r.evaluations, model.evaluated_);  // some trials did fail
+}
+
+TEST(Pga, AFailingStartEndsTheSearchWithItsReason) {
+  class Failing final : public Model {
+   public:
+    [[nodiscard]] Evaluation evaluate(std::span<const double>) const override {
+      return {.cost = 0.0, .constraint_values = {}, .failure = "event 6 never reached"};
+    }
+  };
+  const SearchResult r = solve_pga(Failing(), test::RosenbrockDisk::spec(1e-6), settings(10));
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.reason.find("event 6 never reached"), std::string::npos) << r.reason;
+  EXPECT_EQ(r.u, (std::vector<double>{0.0, 0.0}));  // the start, where it failed
 }
 
 }  // namespace
