@@ -58,8 +58,10 @@ class PenaltySearch {
       // Variables on a bound that steepest descent would cross are held there.
       std::vector<bool> free(problem_.variable_count(), true);
       for (std::size_t i : variables_leaving_bounds(scaling, point.w, -gradient, free)) free[i] = false;
+      Eigen::VectorXd cost_gradient = s.cost_gradient;
       for (Eigen::Index i = 0; i < n; ++i)
-        if (!free[static_cast<std::size_t>(i)]) gradient(i) = 0.0;
+        if (!free[static_cast<std::size_t>(i)]) gradient(i) = cost_gradient(i) = 0.0;
+      gradients_ = {gradient.norm(), cost_gradient.norm()};
       const bool restart = stalled || previous_free != free || since_restart >= problem_.variable_count();
       Eigen::VectorXd direction = -gradient;
       if (kind_ == PenaltyDirection::conjugate_gradient && !restart && previous_gradient.squaredNorm() > 0.0)
@@ -117,23 +119,39 @@ class PenaltySearch {
     return p.cost + settings_.penalty_weight * sum;  // Eq. VIII-50
   }
 
-  // At P2's minimum (no downhill step, or VIII-75's changes below their tolerances).
+  // Where no step lowers P2, or VIII-75's changes fell below their tolerances. That is P2's
+  // minimum only if P2 is stationary there: at the minimum the cost's gradient and the penalty's
+  // cancel, |grad P2| << |grad P|; in an ill-conditioned valley the search can stall short of it.
   SearchResult finish(const WeightedPoint& point, std::size_t iterations, bool no_step,
                       const std::optional<std::string>& failure = {}) const {
     const bool met = all_met(problem_.scaling(), point.constraints);
+    const bool stationary = !problem_.scaling().spec().cost || gradients_.penalized <= 0.01 * gradients_.cost ||
+                            gradients_.penalized * settings_.optimization_step < settings_.cost_tolerance;
     std::string reason = no_step ? "no step lowers the penalty function P2" : "P2 and the variables changed less than COSTTL and INDVTL";
     if (failure) reason += fmt::format(" (a trial trajectory failed: {})", *failure);
     if (!met) reason += "; but a constraint is not met at P2's minimum: raise PENWT";
-    return result_at(problem_, point, met, reason, iterations);
+    if (met && !stationary)
+      reason += fmt::format(
+          "; but P2 is not stationary there (|grad P2| = {:.3g} against |grad P| = {:.3g}): the search stalled in "
+          "P2's ill-conditioned valley (loosen DEPTL, lower PENWT, or use PGA)",
+          gradients_.penalized, gradients_.cost);
+    return result_at(problem_, point, met && stationary, reason, iterations);
   }
 
   void report(const IterationReport& r) const {
     if (settings_.on_iteration) settings_.on_iteration(r);
   }
 
+  // |grad P2| and |grad P| over the free variables, at the last iteration's start.
+  struct GradientNorms {
+    double penalized = 0.0;
+    double cost = 0.0;
+  };
+
   WeightedProblem problem_;
   const SearchSettings& settings_;
   PenaltyDirection kind_;
+  GradientNorms gradients_;
   Deflection deflection_;
 };
 

@@ -53,7 +53,14 @@ openpost_cli_test(run_example_jet_cruise 0 "final event 2 at t = 7200 s" run
 # The search example converges to the first Hohmann impulse (tests/unit/optimize checks the value).
 openpost_cli_test(run_example_transfer_burn_search 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/transfer_burn_search.deck -o ${run_dir}/transfer_burn_search)
+openpost_cli_test(run_example_hohmann_transfer_search 0 "search converged" run
+  ${PROJECT_SOURCE_DIR}/examples/hohmann_transfer_search.deck -o ${run_dir}/hohmann_transfer_search)
 set(run_decks ${PROJECT_SOURCE_DIR}/tests/decks/run)
+# TARGET from the command line; and a search that runs out of iterations exits 3 with its outputs.
+openpost_cli_test(run_search_target 0 "search converged: every constraint is met"
+  run ${run_decks}/target_apogee.deck -o ${run_dir}/target_apogee)
+openpost_cli_test(run_search_not_converged 3 "search did not converge: MAXITR iterations reached"
+  run ${run_decks}/target_apogee_one_iteration.deck -o ${run_dir}/target_apogee_one_iteration)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 1.5 s: table 'CD': argument MACH"

@@ -98,6 +98,18 @@ TEST_P(SecondOrderPenaltyMethod, Hs71) {
               r.final_values.cost);
 }
 
+TEST_P(SecondOrderPenaltyMethod, AStallInAnIllConditionedValleyIsNotConvergence) {
+  // Tolerances 1e-6 on HS71: the penalty's curvature, ~(2 |x| / t)^2 ~ 1e14, against the cost's
+  // ~1. The search stalls far from P2's minimum with the constraints met, or runs out of
+  // iterations; either way it does not claim convergence.
+  const test::Hs71 model;
+  const SearchResult r = solve_penalty(model, test::Hs71::spec(1e-6), settings(200, 1.0), GetParam());
+  EXPECT_FALSE(r.converged) << r.reason;
+  if (r.constraint_error <= 1.0 && r.iterations < 200) {
+    EXPECT_NE(r.reason.find("not stationary"), std::string::npos) << r.reason;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Directions, SecondOrderPenaltyMethod,
                          testing::Values(PenaltyDirection::conjugate_gradient, PenaltyDirection::davidon), direction_name);
 
