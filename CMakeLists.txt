@@ -24,6 +24,8 @@ find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(NLopt 2.7 REQUIRED)
+# The search's perturbed trajectories run in parallel (GCC's libgomp; clang's libomp-dev).
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 include(cmake/Warnings.cmake)
 include(cmake/Domains.cmake)

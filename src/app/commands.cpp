@@ -35,12 +35,12 @@ std::optional<input::Deck> read_and_report(const std::string& deck_path) {
 
 }  // namespace
 
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir) {
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads) {
   const std::optional<input::Deck> deck = read_and_report(deck_path);
   if (!deck) return kExitDeckError;
   try {
     const std::filesystem::path dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
-    return deck->search ? run_search(*deck, dir) : run_trajectory(*deck, dir);
+    return deck->search ? run_search(*deck, dir, threads) : run_trajectory(*deck, dir);
   } catch (const std::exception& e) {  // an output that cannot be written
     fmt::print(stderr, "openpost run: {}\n", e.what());
     return kExitAborted;

@@ -1,6 +1,7 @@
 #pragma once
 // The subcommands of `openpost` (DECK.md section 5). Each returns the process exit status.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -15,7 +16,8 @@ enum ExitStatus : int {
   kExitAborted = 4,
 };
 
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir);
+// `threads`: for a search's sensitivities (0: one per core).
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads);
 int check_command(const std::string& deck_path);
 int vars_command(const std::optional<std::string>& word);
 

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -19,6 +20,10 @@ int main(int argc, char** argv) {
   auto* run = cli.add_subcommand("run", "simulate, target or optimize as the deck says");
   run->add_option("DECK", deck, "the input deck (*.deck)")->required();
   run->add_option("-o,--output", out_dir, "output folder (default: a folder named after the deck, beside it)");
+  std::size_t threads = 0;
+  run->add_option("-j,--threads", threads,
+                  "threads for a search's perturbed trajectories (default 0: one per core; the results do not depend on it)")
+      ->check(CLI::NonNegativeNumber);
 
   auto* check = cli.add_subcommand("check", "read and validate a deck only");
   check->add_option("DECK", deck, "the input deck (*.deck)")->required();
@@ -36,7 +41,7 @@ int main(int argc, char** argv) {
     return app::kExitUsage;
   }
 
-  if (run->parsed()) return app::run_command(deck, out_dir);
+  if (run->parsed()) return app::run_command(deck, out_dir, threads);
   if (check->parsed()) return app::check_command(deck);
   if (vars->parsed()) return app::vars_command(word);
   return app::kExitUsage;

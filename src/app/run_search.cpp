@@ -73,7 +73,7 @@ optimize::SearchSettings settings_of(const input::SearchDefinition& d) {
 
 }  // namespace
 
-int run_search(const input::Deck& deck, const std::filesystem::path& out_dir) {
+int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, std::size_t threads) {
   const input::SearchDefinition definition = input::search_definition(deck);
   const std::optional<optimize::SearchMethod> method = optimize::search_method(definition.method);
   if (!method) throw std::logic_error("SRCHM '" + definition.method + "' passed the deck check but has no method");
@@ -91,6 +91,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir) {
              header);
   std::vector<output::IterationRecord> iterations;
   optimize::SearchSettings settings = settings_of(definition);
+  settings.threads = threads;
   settings.on_iteration = [&](const optimize::IterationReport& r) {
     fmt::print("{}\n", iteration_line(r, definition, deck.units));
     std::fflush(stdout);

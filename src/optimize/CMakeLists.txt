@@ -13,4 +13,4 @@ openpost_add_domain(optimize
     search.cpp
     trajectory_model.cpp
   DEPENDS core math events sim input
-  LIBS NLopt::nlopt fmt::fmt)
+  LIBS NLopt::nlopt OpenMP::OpenMP_CXX fmt::fmt)

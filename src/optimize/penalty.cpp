@@ -47,7 +47,7 @@ class PenaltySearch {
     std::size_t since_restart = 0;
     bool stalled = false;  // the last step, along an accelerated direction, barely moved
     for (std::size_t iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
-      const Sensitivities s = problem_.sensitivities(point, settings_.differences);
+      const Sensitivities s = problem_.sensitivities(point, settings_.differences, settings_.threads);
       if (s.failure)
         return result_at(problem_, point, false, fmt::format("a perturbed trajectory failed: {}", *s.failure), iteration - 1);
       // grad P2 = grad P + 2 W sum_j e_j grad g_j.

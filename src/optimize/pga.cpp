@@ -80,7 +80,7 @@ class ProjectedGradient {
     for (std::size_t iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
       const bool met = all_met(scaling, point.constraints);
       if (targeting_only_ && met) return result_at(problem_, point, true, "every constraint is met", iteration - 1);
-      const Sensitivities sensitivities = problem_.sensitivities(point, settings_.differences);
+      const Sensitivities sensitivities = problem_.sensitivities(point, settings_.differences, settings_.threads);
       if (sensitivities.failure)
         return result_at(problem_, point, false, fmt::format("a perturbed trajectory failed: {}", *sensitivities.failure),
                          iteration - 1);

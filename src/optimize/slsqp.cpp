@@ -20,8 +20,9 @@ namespace {
 // and one set of sensitivities per point serve them all.
 class Callbacks {
  public:
-  Callbacks(const WeightedProblem& problem, DifferenceScheme scheme, const IterationObserver& observer)
-      : problem_(problem), scheme_(scheme), observer_(observer) {}
+  Callbacks(const WeightedProblem& problem, DifferenceScheme scheme, std::size_t threads,
+            const IterationObserver& observer)
+      : problem_(problem), scheme_(scheme), threads_(threads), observer_(observer) {}
 
   const WeightedPoint& point(const double* x, unsigned n, bool gradient) {
     if (!point_ || !std::equal(x, x + n, point_->w.begin())) {
@@ -33,7 +34,7 @@ class Callbacks {
     }
     if (point_->raw.failure) fail(*point_->raw.failure);
     if (gradient && !sensitivities_) {
-      sensitivities_ = problem_.sensitivities(*point_, scheme_);
+      sensitivities_ = problem_.sensitivities(*point_, scheme_, threads_);
       if (sensitivities_->failure) fail(*sensitivities_->failure);
     }
     return *point_;
@@ -51,6 +52,7 @@ class Callbacks {
 
   const WeightedProblem& problem_;
   DifferenceScheme scheme_;
+  std::size_t threads_;
   const IterationObserver& observer_;
   std::optional<WeightedPoint> point_;
   std::optional<Sensitivities> sensitivities_;
@@ -105,7 +107,7 @@ SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const Sear
   const Scaling& scaling = problem.scaling();
   const auto n = static_cast<unsigned>(problem.variable_count());
   nlopt::opt opt(nlopt::LD_SLSQP, n);
-  Callbacks callbacks(problem, settings.differences, settings.on_iteration);
+  Callbacks callbacks(problem, settings.differences, settings.threads, settings.on_iteration);
 
   std::vector<double> lower(n), upper(n);
   for (unsigned i = 0; i < n; ++i) {

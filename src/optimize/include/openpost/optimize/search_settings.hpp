@@ -25,6 +25,9 @@ struct SearchSettings {
   double optimization_step = 0.1;
   // PENWT: the weight W of the penalty function P2 = P + W e'e (Eq. VIII-50), e in tolerances.
   double penalty_weight = 1.0;
+  // The threads the perturbed trajectories of a sensitivity run on (openpost run --threads);
+  // 0: one per core. The result does not depend on it.
+  std::size_t threads = 0;
   IterationObserver on_iteration;
 };
 

@@ -47,7 +47,10 @@ class WeightedProblem {
   [[nodiscard]] std::vector<double> start() const;  // the scaled starting point
 
   [[nodiscard]] WeightedPoint evaluate(std::span<const double> w) const;
-  [[nodiscard]] Sensitivities sensitivities(const WeightedPoint& at, DifferenceScheme scheme) const;
+  // The perturbed evaluations run on `threads` threads (0: one per core). Each is independent of
+  // the others and the model deterministic, so the result is the same, bit for bit, on any number.
+  [[nodiscard]] Sensitivities sensitivities(const WeightedPoint& at, DifferenceScheme scheme,
+                                            std::size_t threads = 1) const;
 
   // Model evaluations so far (nominal and perturbed).
   [[nodiscard]] std::size_t evaluations() const { return evaluations_.load(); }
