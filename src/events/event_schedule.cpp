@@ -98,6 +98,16 @@ OccurrenceEffects EventSchedule::occur(std::size_t index) {
   return effects;
 }
 
+void EventSchedule::retarget(std::vector<EventSpec> events) {
+  bool same = events.size() == events_.size();
+  for (std::size_t j = 0; same && j < events.size(); ++j)
+    same = events[j].number == events_[j].number && events[j].kind == events_[j].kind &&
+           events[j].values.size() == events_[j].values.size();
+  if (!same) throw std::invalid_argument("event schedule: retargeted with other events");
+  events_ = std::move(events);
+  rebuild_monitored();
+}
+
 std::vector<std::size_t> EventSchedule::unreachable() const {
   // The primary event whose occurrence ends the problem (the final event itself), or cancels a
   // secondary final event; nothing that depends on it can occur.

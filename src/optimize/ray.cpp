@@ -57,6 +57,7 @@ SearchResult result_at(const WeightedProblem& problem, const WeightedPoint& poin
   r.constraint_error = problem.scaling().constraint_error(point.constraints);
   r.iterations = iterations;
   r.evaluations = problem.evaluations();
+  r.work = problem.work();
   return r;
 }
 

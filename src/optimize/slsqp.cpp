@@ -150,6 +150,7 @@ SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const Sear
   result.final_values = final_point.raw;
   result.iterations = callbacks.iterations();
   result.evaluations = problem.evaluations();
+  result.work = problem.work();
   if (!final_point.ok()) {
     result.reason += fmt::format("; the model failed at the final point: {}", *final_point.raw.failure);
     return result;

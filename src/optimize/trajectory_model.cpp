@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <utility>
 
 #include "openpost/events/criterion_tolerance.hpp"
-#include "openpost/sim/flight.hpp"
 
 namespace openpost::optimize {
 namespace {
@@ -23,6 +23,18 @@ std::optional<double> at_event(const sim::FlightResult& result, double event, Va
   return std::nullopt;
 }
 
+// A trajectory's deck and its checkpoints, from which its perturbed neighbours fly on (the
+// checkpoints' phases refer to the deck they were built from, so it is kept with them).
+class FlightMemo final : public EvaluationMemo {
+ public:
+  FlightMemo(std::shared_ptr<const input::Deck> flown, std::vector<sim::FlightCheckpoint> kept)
+      : deck(std::move(flown)), checkpoints(std::move(kept)) {}
+  std::shared_ptr<const input::Deck> deck;
+  std::vector<sim::FlightCheckpoint> checkpoints;
+};
+
+std::size_t steps_of(const sim::FlightResult& r) { return r.steps + r.trial_steps; }
+
 ConstraintKind kind_of(int type) {
   if (type > 0) return ConstraintKind::at_least;
   if (type < 0) return ConstraintKind::at_most;
@@ -31,8 +43,8 @@ ConstraintKind kind_of(int type) {
 
 }  // namespace
 
-TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition)
-    : deck_(deck), definition_(std::move(definition)) {
+TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition, PerturbedFlights perturbed)
+    : deck_(deck), definition_(std::move(definition)), perturbed_(perturbed) {
   const sim::FlightResult nominal = sim::fly(deck_, nullptr);
   max_steps_per_phase_ = std::max<std::size_t>(10'000, 10 * (nominal.steps + nominal.trial_steps));
 }
@@ -49,7 +61,32 @@ input::Deck TrajectoryModel::deck_at(std::span<const double> u) const {
 Evaluation TrajectoryModel::evaluate(std::span<const double> u) const {
   sim::FlightOptions options;
   options.max_steps_per_phase = max_steps_per_phase_;
-  const sim::FlightResult result = sim::fly(deck_at(u), nullptr, options);
+  auto deck = std::make_shared<const input::Deck>(deck_at(u));
+  std::vector<sim::FlightCheckpoint> checkpoints;
+  if (perturbed_ == PerturbedFlights::resumed) options.checkpoints = &checkpoints;
+  const sim::FlightResult result = sim::fly(*deck, nullptr, options);
+  Evaluation e = evaluation_of(result);
+  e.work = steps_of(result);
+  if (!e.failure && perturbed_ == PerturbedFlights::resumed)
+    e.memo = std::make_shared<const FlightMemo>(std::move(deck), std::move(checkpoints));
+  return e;
+}
+
+Evaluation TrajectoryModel::evaluate_near(std::span<const double> u, std::size_t changed, const Evaluation& base) const {
+  const auto* memo = dynamic_cast<const FlightMemo*>(base.memo.get());
+  const input::SearchIndependent& v = definition_.independents.at(changed);
+  const sim::FlightCheckpoint* from =
+      memo ? sim::resume_point(memo->checkpoints, *memo->deck, v.event, v.input) : nullptr;
+  sim::FlightOptions options;
+  options.max_steps_per_phase = max_steps_per_phase_;
+  const input::Deck deck = deck_at(u);
+  const sim::FlightResult result = from ? sim::resume(*from, deck, nullptr, options) : sim::fly(deck, nullptr, options);
+  Evaluation e = evaluation_of(result);
+  e.work = steps_of(result) - (from ? from->steps() : 0);
+  return e;
+}
+
+Evaluation TrajectoryModel::evaluation_of(const sim::FlightResult& result) const {
   Evaluation e;
   if (result.end == sim::FlightEnd::failed) {
     e.failure = fmt::format("the trajectory failed: {}", result.reason);

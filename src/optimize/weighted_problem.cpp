@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <exception>
+#include <utility>
 
 namespace openpost::optimize {
 
@@ -17,10 +18,20 @@ std::vector<double> WeightedProblem::start() const {
 }
 
 WeightedPoint WeightedProblem::evaluate(std::span<const double> w) const {
+  return weighed(w, model_.evaluate(scaling_.physical_variables(w)));
+}
+
+WeightedPoint WeightedProblem::evaluate_near(std::span<const double> w, std::size_t changed,
+                                             const WeightedPoint& base) const {
+  return weighed(w, model_.evaluate_near(scaling_.physical_variables(w), changed, base.raw));
+}
+
+WeightedPoint WeightedProblem::weighed(std::span<const double> w, Evaluation raw) const {
   WeightedPoint p;
   p.w.assign(w.begin(), w.end());
   ++evaluations_;
-  p.raw = model_.evaluate(scaling_.physical_variables(w));
+  work_ += raw.work;
+  p.raw = std::move(raw);
   if (p.raw.failure) return p;
   if (p.raw.constraint_values.size() != constraint_count()) {
     p.raw.failure = fmt::format("the model gave {} constraint values for {} constraints",
@@ -50,7 +61,7 @@ Sensitivities WeightedProblem::sensitivities(const WeightedPoint& at, Difference
     std::vector<double> w = at.w;
     w[i] = at.w[i] + (trial % sides == 0 ? h : -h);
     try {
-      trials[trial] = evaluate(w);
+      trials[trial] = evaluate_near(w, i, at);
     } catch (const std::exception& e) {  // none may leave the parallel region
       trials[trial].raw.failure = e.what();
     }

@@ -1,6 +1,7 @@
 #include "openpost/sim/flight.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -23,7 +24,7 @@
 #include "phase_setup.hpp"
 
 namespace openpost::sim {
-namespace {
+namespace detail {
 
 using Stepper = std::variant<integrators::Rk4, integrators::Shanks8>;
 using integrators::DerivativeStatus;
@@ -72,11 +73,31 @@ using messages::number_text;
 class Flight {
  public:
   Flight(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options)
-      : deck_(deck), observer_(observer), options_(options) {}
+      : deck_(&deck), observer_(observer), options_(options) {}
 
   FlightResult run() {
+    return fly_on([this] { return start(); });
+  }
+
+  // From a copy of a flight at a checkpoint, with another deck: the events' criteria are that
+  // deck's, and the events about to occur start their phases from it.
+  FlightResult resume(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options,
+                      std::vector<std::size_t> pending) {
+    deck_ = &deck;
+    observer_ = observer;
+    options_ = options;
+    return fly_on([&] {
+      schedule_->retarget(event_specs(*deck_));
+      return occur(std::move(pending));
+    });
+  }
+
+ private:
+  // Begins (or resumes) with `begin`, then steps to the end.
+  template <class Begin>
+  FlightResult fly_on(Begin begin) {
     try {
-      if (start())
+      if (begin())
         while (step()) {
         }
     } catch (const DiagnosticError& e) {
@@ -91,18 +112,17 @@ class Flight {
     return std::move(result_);
   }
 
- private:
   // Event 1: the first phase, the initial state, and the events that start being watched.
   bool start() {
-    active_ = deck_.phases.front();
-    std::variant<StartedPhase, Diagnostic> started_phase = start_first_phase(deck_);
+    active_ = deck_->phases.front();
+    std::variant<StartedPhase, Diagnostic> started_phase = start_first_phase(*deck_);
     if (Diagnostic* problem = std::get_if<Diagnostic>(&started_phase)) return fail(std::move(*problem));
     StartedPhase& first = std::get<StartedPhase>(started_phase);
     setup_ = std::move(first.setup);
     x_ = std::move(first.state);
     initial_position_E_m_ = setup_->model.initial_position_E_m;
     t_ = 0.0;
-    schedule_.emplace(event_specs(deck_), deck_.phases.front().inputs.real(input::input_id("FESN")).value_or(0.0));
+    schedule_.emplace(event_specs(*deck_), deck_->phases.front().inputs.real(input::input_id("FESN")).value_or(0.0));
     begin_phase_run();
     record_event(0);
     std::vector<std::size_t> started;
@@ -197,7 +217,7 @@ class Flight {
     if (found.ok()) return found.t;
     if (watch.event)
       fail(events::locate_failure_diagnostic(found, schedule_->spec(*watch.event), watch.target, active_.event_number,
-                                             deck_.units));
+                                             deck_->units));
     else
       fail(make_diagnostic(messages::abort_not_located, abort_limits_[watch.abort].input,
                            variable_info(watch.variable).name, watch.target, number_text(active_.event_number), t0, t1,
@@ -226,6 +246,7 @@ class Flight {
   bool occur(std::vector<std::size_t> indices) {
     // Every variable at the event, in the phase it ends: what the next phase carries.
     dynamics::evaluate_auxiliary(setup_->model, values_);
+    if (options_.checkpoints) keep_checkpoint(indices);
     std::vector<std::size_t> started;
     for (std::size_t index : schedule_->order_simultaneous(indices)) {
       if (!schedule_->is_monitored(index)) continue;
@@ -255,18 +276,18 @@ class Flight {
 
   // The phase of event `index`: its group's inputs over those in force (the carry-over rule).
   bool start_phase(std::size_t index) {
-    const input::Phase& group = deck_.phases.at(index);
+    const input::Phase& group = deck_->phases.at(index);
     input::Phase next = group;
     next.inputs = group.own_inputs;
     next.inputs.carry(active_.inputs);
     Diagnostics problems;
-    std::optional<PhaseSetup> setup = build_phase(deck_, next, t_, initial_position_E_m_, problems);
+    std::optional<PhaseSetup> setup = build_phase(*deck_, next, t_, initial_position_E_m_, problems);
     if (!setup)
       return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, first_error_text(problems)));
-    const MassChange mass = apply_event_mass(deck_, group, next.inputs, active_.inputs, values_, result_.events, x_);
+    const MassChange mass = apply_event_mass(*deck_, group, next.inputs, active_.inputs, values_, result_.events, x_);
     setup->model.jettisoned_at_event_N = mass.jettisoned_N;
     // The steering carries the attitude at the event (the values of the phase it ends).
-    if (const std::optional<Diagnostic> problem = start_steering(deck_, setup->steering_start, setup->model,
+    if (const std::optional<Diagnostic> problem = start_steering(*deck_, setup->steering_start, setup->model,
                                                                  group.event_number, initial_position_E_m_, &values_,
                                                                  t_, x_))
       return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, problem->message));
@@ -366,7 +387,9 @@ class Flight {
     return false;
   }
 
-  const input::Deck& deck_;
+  void keep_checkpoint(const std::vector<std::size_t>& indices);
+
+  const input::Deck* deck_;
   TrajectoryObserver* observer_;
   FlightOptions options_;
   FlightResult result_;
@@ -387,10 +410,76 @@ class Flight {
   std::size_t phase_steps_ = 0;
 };
 
-}  // namespace
+// A copy of a flight at a checkpoint, and the events it was about to apply.
+class FlightSnapshot {
+ public:
+  FlightSnapshot(const Flight& flight, std::vector<std::size_t> pending, double time_s, std::vector<double> numbers,
+                 std::size_t steps)
+      : flight_(flight), pending_(std::move(pending)), time_s_(time_s), numbers_(std::move(numbers)), steps_(steps) {}
+  [[nodiscard]] FlightResult resume(const input::Deck& deck, TrajectoryObserver* observer,
+                                    const FlightOptions& options) const {
+    Flight flight = flight_;
+    return flight.resume(deck, observer, options, pending_);
+  }
+  [[nodiscard]] double time_s() const { return time_s_; }
+  [[nodiscard]] const std::vector<double>& numbers() const { return numbers_; }
+  [[nodiscard]] std::size_t steps() const { return steps_; }
+
+ private:
+  Flight flight_;
+  std::vector<std::size_t> pending_;
+  double time_s_;
+  std::vector<double> numbers_;
+  std::size_t steps_;
+};
+
+void Flight::keep_checkpoint(const std::vector<std::size_t>& indices) {
+  std::vector<double> numbers;
+  for (std::size_t index : indices) numbers.push_back(schedule_->spec(index).number);
+  Flight copy = *this;
+  copy.options_.checkpoints = nullptr;
+  copy.options_.progress = {};
+  copy.observer_ = nullptr;
+  options_.checkpoints->emplace_back(std::make_shared<const FlightSnapshot>(
+      copy, indices, t_, std::move(numbers), result_.steps + result_.trial_steps));
+}
+
+}  // namespace detail
+
+FlightCheckpoint::FlightCheckpoint(std::shared_ptr<const detail::FlightSnapshot> snapshot)
+    : snapshot_(std::move(snapshot)) {}
+double FlightCheckpoint::time_s() const { return snapshot_->time_s(); }
+std::vector<double> FlightCheckpoint::event_numbers() const { return snapshot_->numbers(); }
+std::size_t FlightCheckpoint::steps() const { return snapshot_->steps(); }
 
 FlightResult fly(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options) {
-  return Flight(deck, observer, options).run();
+  return detail::Flight(deck, observer, options).run();
+}
+
+FlightResult resume(const FlightCheckpoint& from, const input::Deck& deck, TrajectoryObserver* observer,
+                    const FlightOptions& options) {
+  return from.snapshot().resume(deck, observer, options);
+}
+
+const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoints, const input::Deck& deck,
+                                     double event_number, input::InputId input) {
+  using input::input_id;
+  constexpr std::array kCriterionInputs = {input_id("VALUE"), input_id("CRTOL"), input_id("REPVAL"),
+                                           input_id("REPINC"), input_id("REPNUM")};
+  double at = event_number;
+  if (std::ranges::find(kCriterionInputs, input) != kCriterionInputs.end()) {
+    // The primary event before it by number: from its occurrence the event is watched.
+    const input::Phase* primary = nullptr;
+    for (const input::Phase& phase : deck.phases)
+      if (phase.event_number < event_number && phase.event_type == input::EventType::primary) primary = &phase;
+    if (primary == nullptr || primary == &deck.phases.front()) return nullptr;
+    at = primary->event_number;
+  }
+  for (const FlightCheckpoint& c : checkpoints) {
+    const std::vector<double> numbers = c.event_numbers();
+    if (std::find(numbers.begin(), numbers.end(), at) != numbers.end()) return &c;
+  }
+  return nullptr;
 }
 
 std::vector<VariableId> print_columns(const input::Deck& deck) {

@@ -7,3 +7,4 @@ openpost_add_unit_tests(optimize
   slsqp_test.cpp
   trajectory_search_test.cpp
 )
+target_compile_definitions(openpost_optimize_tests PRIVATE OPENPOST_EXAMPLES_DIR="${PROJECT_SOURCE_DIR}/examples")

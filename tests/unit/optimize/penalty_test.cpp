@@ -21,7 +21,7 @@ namespace {
 class ClosestPointOnALine final : public Model {
  public:
   [[nodiscard]] Evaluation evaluate(std::span<const double> x) const override {
-    return {.cost = x[0] * x[0] + x[1] * x[1], .constraint_values = {x[0] + x[1]}, .failure = {}};
+    return {.cost = x[0] * x[0] + x[1] * x[1], .constraint_values = {x[0] + x[1]}, .failure = {}, .work = 0, .memo = {}};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;

@@ -17,7 +17,7 @@ class Hs71 final : public Model {
   [[nodiscard]] Evaluation evaluate(std::span<const double> x) const override {
     return {.cost = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2],
             .constraint_values = {x[0] * x[1] * x[2] * x[3], x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3]},
-            .failure = {}};
+            .failure = {}, .work = 0, .memo = {}};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;
@@ -41,7 +41,7 @@ class RosenSuzuki final : public Model {
             .constraint_values = {8.0 - a * a - b * b - c * c - d * d - a + b - c + d,
                                   10.0 - a * a - 2.0 * b * b - c * c - 2.0 * d * d + a + d,
                                   5.0 - 2.0 * a * a - b * b - c * c - 2.0 * a + b + d},
-            .failure = {}};
+            .failure = {}, .work = 0, .memo = {}};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;
@@ -64,7 +64,7 @@ class RosenbrockDisk final : public Model {
     const double valley = x[1] - x[0] * x[0];
     return {.cost = 100.0 * valley * valley + (1.0 - x[0]) * (1.0 - x[0]),
             .constraint_values = {x[0] * x[0] + x[1] * x[1]},
-            .failure = {}};
+            .failure = {}, .work = 0, .memo = {}};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;

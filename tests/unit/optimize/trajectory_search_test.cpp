@@ -7,6 +7,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <string>
 
@@ -62,6 +65,15 @@ std::string method_name(const testing::TestParamInfo<SearchMethod>& info) {
     case SearchMethod::slsqp: return "SLSQP";
   }
   return "unknown";
+}
+
+// examples/hohmann_transfer_search.deck: the two-impulse transfer problem of
+// PgaFindsHohmannsTransferAmongTwoImpulseTransfers.
+input::Deck two_impulse_transfer() {
+  std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / "hohmann_transfer_search.deck");
+  std::stringstream text;
+  text << in.rdbuf();
+  return read(text.str());
 }
 
 class Targeting : public testing::TestWithParam<SearchMethod> {};
@@ -141,17 +153,7 @@ TEST(TrajectorySearch, PgaFindsHohmannsTransferAmongTwoImpulseTransfers) {
   // Started 10 deg short, 2 % off in each impulse and 2 deg off in the pitch. The cost is flat to
   // second order in the span, so it is asked to 0.01 deg and the pitch to 0.01 deg; the impulses
   // to 1e-3 m/s as in the one-impulse problems.
-  std::string text = orbit(4);  // appended to, not concatenated: GCC 12's -Warray-bounds misfires on the latter
-  text += R"(
-$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2380.0, ISPDV = 300.0 $END
-$GENDAT EVENT = 3, CRITR = 'TRUAN', VALUE = 170.0, DELV = 1440.0, ISPDV = 300.0, DVINCP = 2.0 $END
-$GENDAT EVENT = 4, CRITR = 'TDURP', VALUE = 60.0 $END
-$SEARCH MAXITR = 30, OPT = 'MIN', OPTVAR = 'VIDEAL', OPTPH = 4, WOPT = 2.5E-4,
-        INDVR = 'DELV', 'DELV', 'DVINCP', 'VALUE', INDPH = 2, 3, 3, 3, PERT = 0.01, 0.01, 1.0E-4, 1.0E-4,
-        DEPVR = 'ALTITO', 'GAMMAI', 'VELI', DEPPH = 3, 3, 3, DEPVAL = 35786033.0, 0.0, 3074.6600858105,
-        DEPTL = 100.0, 0.001, 0.01 $END
-)";
-  const input::Deck deck = read(text);
+  const input::Deck deck = two_impulse_transfer();
   const TrajectoryModel model(deck, input::search_definition(deck));
   const SearchResult r = search(model, SearchMethod::pga);
   ASSERT_TRUE(r.converged) << r.reason;
@@ -163,6 +165,38 @@ $SEARCH MAXITR = 30, OPT = 'MIN', OPTVAR = 'VIDEAL', OPTPH = 4, WOPT = 2.5E-4,
   EXPECT_NEAR(r.u[3] * kDeg, 180.0, 0.01);
   std::printf("two-impulse transfer: dv %.5f m/s (Hohmann %.5f), span %.6f deg, pitch %.6f deg\n", r.final_values.cost,
               kDv1 + kDv2, r.u[3] * kDeg, r.u[2] * kDeg);
+}
+
+TEST(TrajectorySearch, ResumedAndParallelPerturbedTrajectoriesGiveTheSameJacobianWithFewerSteps) {
+  // The sensitivities of the two-impulse problem at its start, by perturbed trajectories flown
+  // from the start on one thread, flown on from the checkpoints (sim::resume_point) on one thread
+  // and on two: the same Jacobian and cost gradient, bit for bit. DELV of event 2 resumes at
+  // event 2 (t = 0) and VALUE of event 3 at event 2, its primary predecessor: nothing saved;
+  // DELV and DVINCP of event 3 resume at event 3, after the transfer's 1900 steps: about half of
+  // the perturbed trajectories' steps are saved.
+  const input::Deck deck = two_impulse_transfer();
+  const input::SearchDefinition d = input::search_definition(deck);
+  const TrajectoryModel full(deck, d, PerturbedFlights::from_start), resumed(deck, d, PerturbedFlights::resumed);
+  const ProblemSpec spec = problem_spec(d);
+  const WeightedProblem full_problem(full, spec), resumed_problem(resumed, spec);
+  const WeightedPoint at_full = full_problem.evaluate(full_problem.start());
+  const WeightedPoint at_resumed = resumed_problem.evaluate(resumed_problem.start());
+  const std::size_t nominal_steps = full_problem.work();
+  const Sensitivities from_start = full_problem.sensitivities(at_full, DifferenceScheme::forward, 1);
+  const Sensitivities serial = resumed_problem.sensitivities(at_resumed, DifferenceScheme::forward, 1);
+  const std::size_t resumed_steps = resumed_problem.work() - nominal_steps;
+  const Sensitivities parallel = resumed_problem.sensitivities(at_resumed, DifferenceScheme::forward, 2);
+  ASSERT_FALSE(from_start.failure || serial.failure || parallel.failure);
+  EXPECT_EQ(serial.jacobian, from_start.jacobian);
+  EXPECT_EQ(serial.cost_gradient, from_start.cost_gradient);
+  EXPECT_EQ(parallel.jacobian, from_start.jacobian);
+  EXPECT_EQ(parallel.cost_gradient, from_start.cost_gradient);
+  const std::size_t full_steps = full_problem.work() - nominal_steps;
+  const double saved = 1.0 - static_cast<double>(resumed_steps) / static_cast<double>(full_steps);
+  std::printf("perturbed trajectories: %zu steps from the start, %zu resumed: %.1f %% saved\n", full_steps,
+              resumed_steps, 100.0 * saved);
+  EXPECT_GT(saved, 0.45);
+  EXPECT_LT(saved, 0.55);
 }
 
 TEST(TrajectorySearch, ValueOfAnEventCriterionTakesTheCriterionsUnits) {

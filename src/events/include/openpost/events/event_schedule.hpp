@@ -83,6 +83,11 @@ class EventSchedule {
   // phase that is running.
   [[nodiscard]] std::span<const std::size_t> history() const { return history_; }
 
+  // Takes new criteria for the same events (numbers and kinds unchanged; std::invalid_argument
+  // otherwise) keeping what has occurred: a flight resumed with a deck whose VALUE or CRTOL
+  // changed watches the new targets from there.
+  void retarget(std::vector<EventSpec> events);
+
   // The events that can never occur: with a primary final event, every event numbered above it
   // (the problem ends first). The deck validator may warn about them.
   [[nodiscard]] std::vector<std::size_t> unreachable() const;

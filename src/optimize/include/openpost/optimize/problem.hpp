@@ -7,6 +7,8 @@
 // tests are others. Everything is SI; scaling.hpp turns it into the weighted problem the
 // methods work on.
 
+#include <cstddef>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -42,12 +44,26 @@ struct ProblemSpec {
   double cost_scale = 1.0;  // WOPT, > 0: chosen so that the weighted cost is about 1
 };
 
+// What a model keeps of an evaluation to evaluate nearby points faster (a trajectory's
+// checkpoints); opaque to the search.
+class EvaluationMemo {
+ public:
+  EvaluationMemo() = default;
+  EvaluationMemo(const EvaluationMemo&) = delete;
+  EvaluationMemo& operator=(const EvaluationMemo&) = delete;
+  EvaluationMemo(EvaluationMemo&&) = delete;
+  EvaluationMemo& operator=(EvaluationMemo&&) = delete;
+  virtual ~EvaluationMemo() = default;
+};
+
 // One evaluation of the model at u: the cost and every constraint's dependent variable, raw;
 // or why there is none (a trajectory that aborted, say).
 struct Evaluation {
   double cost = 0.0;
   std::vector<double> constraint_values;
   std::optional<std::string> failure;
+  std::size_t work = 0;  // what it cost the model (a trajectory: integration steps); 0 if not counted
+  std::shared_ptr<const EvaluationMemo> memo;  // for evaluate_near(); may be null
 };
 
 // What the search drives. evaluate() must be safe to call from several threads at once (the
@@ -62,6 +78,13 @@ class Model {
   virtual ~Model() = default;
 
   [[nodiscard]] virtual Evaluation evaluate(std::span<const double> u) const = 0;
+  // The evaluation at u, which differs from the evaluated point of `base` only in variable
+  // `changed` (a perturbed point of a sensitivity): the same as evaluate(u), to round-off, and
+  // by default just that; a model may reuse what base kept.
+  [[nodiscard]] virtual Evaluation evaluate_near(std::span<const double> u, [[maybe_unused]] std::size_t changed,
+                                                 [[maybe_unused]] const Evaluation& base) const {
+    return evaluate(u);
+  }
 };
 
 }  // namespace openpost::optimize

@@ -32,6 +32,7 @@ struct SearchResult {
   double constraint_error = 0.0;  // in tolerances (Scaling::constraint_error)
   std::size_t iterations = 0;
   std::size_t evaluations = 0;  // model evaluations, perturbed ones included
+  std::size_t work = 0;         // their work (Evaluation::work: a trajectory's integration steps)
 };
 
 using IterationObserver = std::function<void(const IterationReport&)>;

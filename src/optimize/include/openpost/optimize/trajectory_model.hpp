@@ -7,27 +7,44 @@
 // trial point may move an event out of reach: each phase of a search trajectory may take ten
 // times the steps of the whole nominal trajectory (at least 10 000), not the 20 million of a
 // single run, so such a point fails in about the nominal's time tens of times over, not minutes.
+//
+// POST's saving for the sensitivities: every trajectory keeps a checkpoint at each event, and a
+// perturbed trajectory (evaluate_near) flies on from the last checkpoint before which the
+// perturbed input cannot have acted (sim::resume_point): the first occurrence of its event, or
+// for a criterion input (VALUE) of the primary event before it. The result is that of a flight
+// from the start, bit for bit; Evaluation::work counts only the steps actually integrated.
 
 #include <span>
 
 #include "openpost/input/deck.hpp"
 #include "openpost/input/search_definition.hpp"
 #include "openpost/optimize/problem.hpp"
+#include "openpost/sim/flight.hpp"
 
 namespace openpost::optimize {
 
+// How the perturbed trajectories of a sensitivity are flown.
+enum class PerturbedFlights { resumed, from_start };
+
 class TrajectoryModel final : public Model {
  public:
-  TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition);
+  TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition,
+                  PerturbedFlights perturbed = PerturbedFlights::resumed);
 
   [[nodiscard]] Evaluation evaluate(std::span<const double> u) const override;
+  [[nodiscard]] Evaluation evaluate_near(std::span<const double> u, std::size_t changed,
+                                         const Evaluation& base) const override;
   // The deck with the independent variables at u: the trajectory evaluate() flies.
   [[nodiscard]] input::Deck deck_at(std::span<const double> u) const;
   [[nodiscard]] const input::SearchDefinition& definition() const { return definition_; }
 
  private:
+  // The values of a flown trajectory, or why there are none.
+  [[nodiscard]] Evaluation evaluation_of(const sim::FlightResult& result) const;
+
   const input::Deck& deck_;
   input::SearchDefinition definition_;
+  PerturbedFlights perturbed_;
   std::size_t max_steps_per_phase_;
 };
 

@@ -47,18 +47,25 @@ class WeightedProblem {
   [[nodiscard]] std::vector<double> start() const;  // the scaled starting point
 
   [[nodiscard]] WeightedPoint evaluate(std::span<const double> w) const;
+  // At w, which differs from `base` only in variable `changed` (Model::evaluate_near).
+  [[nodiscard]] WeightedPoint evaluate_near(std::span<const double> w, std::size_t changed,
+                                            const WeightedPoint& base) const;
   // The perturbed evaluations run on `threads` threads (0: one per core). Each is independent of
   // the others and the model deterministic, so the result is the same, bit for bit, on any number.
   [[nodiscard]] Sensitivities sensitivities(const WeightedPoint& at, DifferenceScheme scheme,
                                             std::size_t threads = 1) const;
 
-  // Model evaluations so far (nominal and perturbed).
+  // Model evaluations so far (nominal and perturbed), and their work (Evaluation::work).
   [[nodiscard]] std::size_t evaluations() const { return evaluations_.load(); }
+  [[nodiscard]] std::size_t work() const { return work_.load(); }
 
  private:
+  [[nodiscard]] WeightedPoint weighed(std::span<const double> w, Evaluation raw) const;
+
   const Model& model_;
   Scaling scaling_;
   mutable std::atomic<std::size_t> evaluations_{0};
+  mutable std::atomic<std::size_t> work_{0};
 };
 
 }  // namespace openpost::optimize

@@ -8,7 +8,9 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -54,6 +56,8 @@ class TrajectoryObserver {
   virtual void row(const VariableValues& values, std::optional<double> event) = 0;
 };
 
+class FlightCheckpoint;
+
 struct FlightOptions {
   // A phase that takes more steps stops with SIM_TOO_MANY_STEPS (an event never reached); at
   // ~1 us a step, the default is ~20 s of computing.
@@ -62,10 +66,47 @@ struct FlightOptions {
   // for progress reports on long runs; empty: none.
   std::function<void(double time_s, double phase_event)> progress;
   std::size_t progress_every_steps = 4096;
+  // When set, receives a checkpoint at every event occurrence (resume() flies on from one).
+  std::vector<FlightCheckpoint>* checkpoints = nullptr;
+};
+
+namespace detail {
+class FlightSnapshot;
+}  // namespace detail
+
+// The whole state of a flight at the instant events occur, before their phases start: the
+// trajectory so far (its events, its steps) and everything the flight carries. A flight resumed
+// from it with a deck that differs only in inputs that cannot have acted before it (see
+// resume_point) is, bit for bit, the flight of that deck from the start: POST's saving for the
+// perturbed trajectories of a search.
+class FlightCheckpoint {
+ public:
+  explicit FlightCheckpoint(std::shared_ptr<const detail::FlightSnapshot> snapshot);
+  [[nodiscard]] double time_s() const;
+  [[nodiscard]] std::vector<double> event_numbers() const;  // the events about to occur
+  [[nodiscard]] std::size_t steps() const;  // integration steps flown to here, event location's included
+  [[nodiscard]] const detail::FlightSnapshot& snapshot() const { return *snapshot_; }
+
+ private:
+  std::shared_ptr<const detail::FlightSnapshot> snapshot_;
 };
 
 // Flies `deck` (validated by input::read_deck). `observer` may be null.
 [[nodiscard]] FlightResult fly(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options = {});
+
+// Flies on from `from` with `deck`, which must outlive the result's use of the checkpoint's
+// deck: the phases flown before the checkpoint keep referring to the deck they were built from.
+[[nodiscard]] FlightResult resume(const FlightCheckpoint& from, const input::Deck& deck, TrajectoryObserver* observer,
+                                  const FlightOptions& options = {});
+
+// Of a flight's checkpoints (in the order taken), the latest before which input `input` of
+// event `event_number` cannot have acted: the event's first occurrence, where its phase starts,
+// for the inputs of its phase; for its criterion inputs (VALUE, CRTOL, REPVAL, REPINC, REPNUM:
+// when it occurs), the first occurrence of the primary event before it, from which it is
+// watched. Null when there is none (the inputs of event 1, an event that did not occur): fly
+// from the start.
+[[nodiscard]] const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoints,
+                                                   const input::Deck& deck, double event_number, input::InputId input);
 
 // The columns of trajectory.csv: every variable of every phase's print list (PRNT), in the order
 // of first appearance, so a print list that changes at an event adds columns rather than
