@@ -24,6 +24,9 @@ constexpr double kLongestCorrection = 10.0;
 // No optimization step is longer than ten OPTSTP (in scaled variables): the trust the first
 // trial's length expresses, stretched by the line search's extrapolations at most that far.
 constexpr double kLongestOptimization = 10.0;
+// While a constraint is not met, an optimization step waits for a correction that at least halved
+// the constraint error: one that reduces it less is not converging yet.
+constexpr double kCorrectionProgress = 0.5;
 // From an infeasible point, an optimization trial may at most quadruple the active constraints'
 // squared error (double its norm).
 constexpr double kErrorGrowth = 4.0;
@@ -47,7 +50,18 @@ struct OptimizationStart {
   ActiveSet set;
   Eigen::VectorXd w;
   Eigen::VectorXd cost_gradient;
+  Eigen::MatrixXd jacobian;
 };
+
+// The gradient of the Lagrangian P - mu' e over the active constraints, with the multipliers mu
+// held: grad P - S' mu.
+Eigen::VectorXd lagrangian_gradient(const Eigen::VectorXd& cost_gradient, const Eigen::MatrixXd& jacobian,
+                                    std::span<const std::size_t> active, const Eigen::VectorXd& multipliers) {
+  Eigen::VectorXd g = cost_gradient;
+  for (std::size_t k = 0; k < active.size(); ++k)
+    g -= multipliers(static_cast<Eigen::Index>(k)) * jacobian.row(static_cast<Eigen::Index>(active[k])).transpose();
+  return g;
+}
 
 struct StepOutcome {
   WeightedPoint point;
@@ -76,7 +90,7 @@ class ProjectedGradient {
     report(iteration_report(problem_, 0, point, point), active_constraints(scaling, point.constraints).size());
 
     bool first = true;
-    bool correction_reduced_error = true;
+    double remaining_error = 0.0;  // of the last correction: its error after over before (norms)
     for (std::size_t iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
       const bool met = all_met(scaling, point.constraints);
       if (targeting_only_ && met) return result_at(problem_, point, true, "every constraint is met", iteration - 1);
@@ -87,12 +101,13 @@ class ProjectedGradient {
       ActiveSet set{active_constraints(scaling, point.constraints), std::vector<bool>(problem_.variable_count(), true)};
       const std::size_t active_count = set.constraints.size();
 
-      // Figure VIII-7: the optimization step first, unless the last correction failed to reduce the error.
-      const bool optimizing = !targeting_only_ && (met || (!first && correction_reduced_error));
+      // Figure VIII-7: the optimization step first, unless the last correction failed to reduce the
+      // error (OpenPOST: to halve it) while a constraint is not met.
+      const bool optimizing = !targeting_only_ && (met || (!first && remaining_error <= kCorrectionProgress));
       StepOutcome optimized{point, 0.0};
       if (optimizing) optimized = optimization_step(point, sensitivities, set);
       // The constraint correction from there with this iteration's Jacobian (VIII-71).
-      const StepOutcome corrected = correction_step(optimized.point, sensitivities, set, correction_reduced_error);
+      const StepOutcome corrected = correction_step(optimized.point, sensitivities, set, remaining_error);
       first = false;
 
       IterationReport r = iteration_report(problem_, iteration, point, corrected.point);
@@ -153,13 +168,19 @@ class ProjectedGradient {
     if (geometry.freedom() == 0 || descent.norm() == 0.0) return {at, 0.0};
 
     // Davidon's matrix on the projected quantities, carried while the active set stays (VIII-47, VIII-48).
+    // The change of the gradient is the Lagrangian's, with this step's multipliers held at both
+    // ends, so that H learns the curvature of the constraints the step follows as well as the
+    // cost's (with linear constraints it is the cost's gradient change of VIII-48).
     const Eigen::VectorXd w = as_vector(at.w);
+    const Eigen::VectorXd mu = geometry.multipliers(s.cost_gradient);
     if (last_start_ && last_start_->set == set)
-      deflection_.update(geometry.projected(w - last_start_->w),
-                         geometry.projected(s.cost_gradient - last_start_->cost_gradient));
+      deflection_.update(
+          geometry.projected(w - last_start_->w),
+          geometry.projected(lagrangian_gradient(s.cost_gradient, s.jacobian, set.constraints, mu) -
+                             lagrangian_gradient(last_start_->cost_gradient, last_start_->jacobian, set.constraints, mu)));
     else
       deflection_.reset();
-    last_start_ = OptimizationStart{set, w, s.cost_gradient};
+    last_start_ = OptimizationStart{set, w, s.cost_gradient, s.jacobian};
     Eigen::VectorXd direction = -geometry.projected(deflection_.apply(-descent));  // Eq. VIII-46
     const Scaling& scaling = problem_.scaling();
     if (!(direction.dot(s.cost_gradient) < 0.0) ||
@@ -200,11 +221,11 @@ class ProjectedGradient {
   // Along -S+ e from `from`, S that of the iteration's start (VIII-71), minimizing the active
   // constraints' error (VIII-51).
   StepOutcome correction_step(const WeightedPoint& from, const Sensitivities& s,
-                              const ActiveSet& optimization_set, bool& reduced_error) {
+                              const ActiveSet& optimization_set, double& remaining_error) {
     const Scaling& scaling = problem_.scaling();
     ActiveSet set{optimization_set.constraints, std::vector<bool>(problem_.variable_count(), true)};
     if (set.constraints.empty()) {
-      reduced_error = true;
+      remaining_error = 0.0;
       return {from, 0.0};
     }
     const Eigen::VectorXd errors = active_errors(from, set.constraints);
@@ -217,7 +238,7 @@ class ProjectedGradient {
     }
     const double error = errors.squaredNorm();
     if (error == 0.0 || direction.norm() == 0.0) {
-      reduced_error = error == 0.0;
+      remaining_error = error == 0.0 ? 0.0 : 1.0;
       return {from, 0.0};
     }
     const PointFunction squared_error = [&](const WeightedPoint& p) -> std::optional<double> {
@@ -227,14 +248,17 @@ class ProjectedGradient {
     const double slope = 2.0 * errors.dot(geometry.change_along(direction));  // Eq. VIII-53
     const double limit = step_limit(scaling, from.w, direction, from.constraints, s.jacobian, set.constraints);
     if (limit <= 0.0 || !(slope < 0.0)) {
-      reduced_error = false;
+      remaining_error = 1.0;
       return {from, 0.0};
     }
     RayStep step = minimize_along_ray(problem_, from, direction, squared_error, error, slope, std::min(1.0, limit),
                                       std::min(limit, kLongestCorrection));
     note_failures(step);
-    reduced_error = step.point.has_value();
-    if (!step.point) return {from, 0.0};
+    if (!step.point) {
+      remaining_error = 1.0;
+      return {from, 0.0};
+    }
+    remaining_error = std::sqrt(active_errors(*step.point, set.constraints).squaredNorm() / error);
     return {std::move(*step.point), step.length};
   }
 
