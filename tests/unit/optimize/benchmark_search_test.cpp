@@ -1,0 +1,81 @@
+// The benchmark problems of ../shared/refdata/benchmarks/ (README there) flown as POST would fly
+// them, by examples/ decks with parameterized steering optimized by PGA.
+//
+// Delta III to GTO (README section 1; examples/delta3_gto_search.deck): the largest final mass
+// on the transfer orbit a = 24 361.14 km, e = 0.7308, i = 28.5 deg, node 269.8 deg, perigee
+// argument 130.5 deg. The collocation optimum is 7529.712287 kg (YAPSS's test value, README
+// section 1.5; PSOPT 7529.661). The deck's twelve-coefficient steering programme is a
+// restriction of the collocation problem, so it reaches at most that, less its integration error:
+// the search on RK4 at DT = 1 s, at DT = 0.25 s and on RK8 ends within 1e-4 kg of the same mass
+// (7527.3198 kg), so "at most" is asked to 0.01 kg. The issue asks for 0.5 % of the optimum.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "openpost/core/diagnostic.hpp"
+#include "openpost/input/deck_reader.hpp"
+#include "openpost/input/search_definition.hpp"
+#include "openpost/optimize/search.hpp"
+#include "openpost/optimize/trajectory_model.hpp"
+
+namespace openpost::optimize {
+namespace {
+
+constexpr double kCollocationOptimum_kg = 7529.712287;  // YAPSS, benchmark README section 1.5
+
+input::Deck example(const std::string& name) {
+  std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / name);
+  std::stringstream text;
+  text << in.rdbuf();
+  Diagnostics out;
+  std::optional<input::Deck> deck = input::read_deck_text(text.str(), name, out);
+  for (const Diagnostic& d : out.items()) ADD_FAILURE() << format_diagnostic(d);
+  if (!deck) throw std::runtime_error(name + " does not read");
+  return std::move(*deck);
+}
+
+SearchResult search(const input::Deck& deck, PerturbedFlights perturbed) {
+  const input::SearchDefinition d = input::search_definition(deck);
+  const TrajectoryModel model(deck, d, perturbed);
+  SearchSettings settings;
+  settings.max_iterations = d.max_iterations;
+  settings.cost_tolerance = d.cost_tolerance;
+  settings.variable_tolerance = d.variable_tolerance;
+  settings.optimization_step = d.optimization_step;
+  return solve(SearchMethod::pga, model, problem_spec(d), settings);
+}
+
+TEST(BenchmarkSearch, Delta3ToGtoApproachesTheCollocationOptimum) {
+  const input::Deck deck = example("delta3_gto_search.deck");
+  const SearchResult r = search(deck, PerturbedFlights::resumed);
+  ASSERT_TRUE(r.converged) << r.reason;
+  // The cost is MASS at event 5; the constraints a, e, i, node, perigee argument, each within
+  // its tolerance (1 km, 1e-5, 0.001 deg).
+  const double mass = r.final_values.cost;
+  EXPECT_NEAR(mass, kCollocationOptimum_kg, 0.005 * kCollocationOptimum_kg);
+  EXPECT_LE(mass, kCollocationOptimum_kg + 0.01);
+  EXPECT_LE(r.constraint_error, 1.0);
+  EXPECT_NEAR(r.final_values.constraint_values[0], 24361140.0, 1000.0);
+  EXPECT_NEAR(r.final_values.constraint_values[1], 0.7308, 1e-5);
+  std::printf("Delta III to GTO: %.4f kg against the collocation optimum %.4f kg (%.4f kg, %.3f %% below); "
+              "%zu iterations, %zu trajectories, %zu integration steps\n",
+              mass, kCollocationOptimum_kg, kCollocationOptimum_kg - mass,
+              100.0 * (kCollocationOptimum_kg - mass) / kCollocationOptimum_kg, r.iterations, r.evaluations, r.work);
+
+  // Partial re-integration changes nothing but the work: the same search, bit for bit, with the
+  // perturbed trajectories flown from the start.
+  const SearchResult full = search(deck, PerturbedFlights::from_start);
+  EXPECT_EQ(full.u, r.u);
+  EXPECT_EQ(full.iterations, r.iterations);
+  EXPECT_EQ(full.evaluations, r.evaluations);
+  EXPECT_LT(r.work, full.work);
+  std::printf("integration steps: %zu with partial re-integration, %zu without: %.1f %% saved\n", r.work, full.work,
+              100.0 * (1.0 - static_cast<double>(r.work) / static_cast<double>(full.work)));
+}
+
+}  // namespace
+}  // namespace openpost::optimize
