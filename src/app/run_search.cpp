@@ -10,6 +10,8 @@
 
 #include "openpost/core/units.hpp"
 #include "openpost/input/search_definition.hpp"
+#include "openpost/core/variables.hpp"
+#include "openpost/optimize/decomposition.hpp"
 #include "openpost/optimize/search.hpp"
 #include "openpost/optimize/trajectory_model.hpp"
 #include "openpost/output/atomic_file.hpp"
@@ -20,44 +22,90 @@ namespace openpost::app {
 namespace {
 
 // The search block of summary.json: the method, the outcome, the cost, every constraint and
-// independent variable at the final point.
-output::SearchRecord search_record(const input::SearchDefinition& definition, const optimize::SearchResult& result) {
+// independent variable at the final point (u and its values: the deck's problem, also when the
+// search worked a decomposition's master problem).
+output::SearchRecord search_record(const input::SearchDefinition& definition, const optimize::SearchResult& result,
+                                   const std::vector<double>& u, const optimize::Evaluation& values) {
   output::SearchRecord record;
   record.method = definition.method;
   record.converged = result.converged;
   record.iterations = static_cast<int>(result.iterations);
   record.trajectories = static_cast<int>(result.evaluations);
-  if (definition.cost) record.cost_si = std::pair{definition.cost->variable, result.final_values.cost};
+  if (definition.cost) record.cost_si = std::pair{definition.cost->variable, values.cost};
   for (std::size_t j = 0; j < definition.constraints.size(); ++j) {
     const input::SearchDependent& c = definition.constraints[j];
-    const double value = j < result.final_values.constraint_values.size() ? result.final_values.constraint_values[j] : 0.0;
+    const double value = j < values.constraint_values.size() ? values.constraint_values[j] : 0.0;
     record.constraints.push_back({.variable = c.variable, .event = c.event, .value_si = value, .target_si = c.target_si,
                                   .type = c.type});
   }
   for (std::size_t i = 0; i < definition.independents.size(); ++i) {
     const input::SearchIndependent& v = definition.independents[i];
-    record.independents.push_back({.input = v.name, .event = v.event, .value_si = result.u.at(i), .dimension = v.dimension});
+    record.independents.push_back({.input = v.name, .event = v.event, .value_si = u.at(i), .dimension = v.dimension});
   }
   return record;
+}
+
+// A variable the search moves, as the iteration summary and iterations.csv show it: an INDVR,
+// or (a decomposition's master problem) the target DEPVAL(j) of a segment constraint.
+struct SearchColumn {
+  std::string name;  // 'DELV', 'DEPVAL(4)'
+  double event = 0.0;
+  Dimension dimension = Dimension::dimensionless;
+};
+
+std::vector<SearchColumn> search_columns(const input::SearchDefinition& definition,
+                                         const optimize::DecomposedModel* decomposed) {
+  std::vector<SearchColumn> columns;
+  const auto independent = [&](std::size_t i) {
+    const input::SearchIndependent& v = definition.independents[i];
+    columns.push_back({.name = v.name, .event = v.event, .dimension = v.dimension});
+  };
+  if (!decomposed) {
+    for (std::size_t i = 0; i < definition.independents.size(); ++i) independent(i);
+    return columns;
+  }
+  for (std::size_t k = 0; k < decomposed->master_spec().variables.size(); ++k) {
+    const std::size_t source = decomposed->source(k);
+    if (!decomposed->is_target(k)) {
+      independent(source);
+      continue;
+    }
+    const input::SearchDependent& c = definition.constraints[source];
+    columns.push_back({.name = fmt::format("DEPVAL({})", source + 1),
+                       .event = c.event,
+                       .dimension = variable_info(c.variable).dimension});
+  }
+  return columns;
+}
+
+optimize::Partition partition_of(const input::SearchDefinition& d) {
+  optimize::Partition p;
+  for (const input::SearchIndependent& v : d.independents) p.variable_segment.push_back(v.segment);
+  for (const input::SearchDependent& c : d.constraints) {
+    p.constraint_segment.push_back(c.segment);
+    p.target_varies.push_back(c.target_varies);
+  }
+  p.jacobian_reuse = d.jacobian_reuse;
+  p.max_newton_iterations = d.max_newton_iterations;
+  return p;
 }
 
 // The iteration line of standard output (POST's iteration summary): iteration, weighted cost,
 // constraint error in tolerances, active constraints, the step and its optimization and
 // correction parts in scaled variables, trajectories so far, and the independent variables in
 // the deck's units.
-std::string iteration_line(const optimize::IterationReport& r, const input::SearchDefinition& definition, UnitSystem units) {
+std::string iteration_line(const optimize::IterationReport& r, const std::vector<SearchColumn>& columns, UnitSystem units) {
   std::string line = fmt::format("{:>5} {:>16.9g} {:>11.4g} {:>6} {:>10.3g} {:>10.3g} {:>10.3g} {:>6}", r.iteration,
                                  r.weighted_cost, r.constraint_error, r.active_constraints, r.step, r.optimization_step,
                                  r.correction_step, r.evaluations);
-  for (std::size_t i = 0; i < r.u.size(); ++i)
-    line += fmt::format(" {:>16.9g}", from_si(r.u[i], definition.independents[i].dimension, units));
+  for (std::size_t i = 0; i < r.u.size(); ++i) line += fmt::format(" {:>16.9g}", from_si(r.u[i], columns[i].dimension, units));
   return line;
 }
 
-// iterations.csv's header of independent variable i: 'DELV@2[m/s]'.
-std::string independent_header(const input::SearchIndependent& v, UnitSystem units) {
-  const std::string_view unit = deck_unit(v.dimension, units).symbol;
-  return unit.empty() ? fmt::format("{}@{}", v.name, v.event) : fmt::format("{}@{}[{}]", v.name, v.event, unit);
+// iterations.csv's header of a column: 'DELV@2[m/s]'.
+std::string column_header(const SearchColumn& c, UnitSystem units) {
+  const std::string_view unit = deck_unit(c.dimension, units).symbol;
+  return unit.empty() ? fmt::format("{}@{}", c.name, c.event) : fmt::format("{}@{}[{}]", c.name, c.event, unit);
 }
 
 optimize::SearchSettings settings_of(const input::SearchDefinition& d) {
@@ -77,14 +125,20 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   const input::SearchDefinition definition = input::search_definition(deck);
   const std::optional<optimize::SearchMethod> method = optimize::search_method(definition.method);
   if (!method) throw std::logic_error("SRCHM '" + definition.method + "' passed the deck check but has no method");
-  const optimize::TrajectoryModel model(deck, definition);
-  const optimize::ProblemSpec spec = optimize::problem_spec(definition);
+  const optimize::TrajectoryModel trajectories(deck, definition);
+  const optimize::ProblemSpec full_spec = optimize::problem_spec(definition);
+  std::optional<optimize::DecomposedModel> decomposed;
+  if (definition.decomposed()) decomposed.emplace(trajectories, full_spec, partition_of(definition), threads);
+  const optimize::Model& model = decomposed ? static_cast<const optimize::Model&>(*decomposed) : trajectories;
+  const optimize::ProblemSpec& spec = decomposed ? decomposed->master_spec() : full_spec;
+  const std::vector<SearchColumn> columns = search_columns(definition, decomposed ? &*decomposed : nullptr);
 
   std::string header = fmt::format("{:>5} {:>16} {:>11} {:>6} {:>10} {:>10} {:>10} {:>6}", "iter", "cost", "c_error",
                                    "active", "step", "opt_step", "corr_step", "traj");
-  for (const input::SearchIndependent& v : definition.independents) header += fmt::format(" {:>16}", v.name);
-  fmt::print("search: {}, {} variable(s), {} constraint(s){}\n{}\n", optimize::method_description(*method),
-             spec.variables.size(), spec.constraints.size(),
+  for (const SearchColumn& c : columns) header += fmt::format(" {:>16}", c.name);
+  fmt::print("search: {}{}, {} variable(s), {} constraint(s){}\n{}\n", optimize::method_description(*method),
+             decomposed ? " on the master problem of a decomposition" : "", spec.variables.size(),
+             spec.constraints.size(),
              spec.cost && *method != optimize::SearchMethod::target
                  ? fmt::format(", {} {}", spec.sense == optimize::Sense::maximize ? "maximize" : "minimize", *spec.cost)
                  : std::string(", targeting"),
@@ -93,7 +147,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   optimize::SearchSettings settings = settings_of(definition);
   settings.threads = threads;
   settings.on_iteration = [&](const optimize::IterationReport& r) {
-    fmt::print("{}\n", iteration_line(r, definition, deck.units));
+    fmt::print("{}\n", iteration_line(r, columns, deck.units));
     std::fflush(stdout);
     output::IterationRecord record{.iteration = static_cast<int>(r.iteration),
                                    .cost = r.weighted_cost,
@@ -105,7 +159,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
                                    .trajectories = static_cast<int>(r.evaluations),
                                    .independents = {}};
     for (std::size_t i = 0; i < r.u.size(); ++i)
-      record.independents.push_back(from_si(r.u[i], definition.independents[i].dimension, deck.units));
+      record.independents.push_back(from_si(r.u[i], columns[i].dimension, deck.units));
     iterations.push_back(std::move(record));
   };
   const optimize::SearchResult result = optimize::solve(*method, model, spec, settings);
@@ -113,10 +167,19 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
              result.converged ? "converged" : "did not converge", result.reason, result.iterations, result.evaluations,
              result.constraint_error);
   std::vector<std::string> headers;
-  for (const input::SearchIndependent& v : definition.independents) headers.push_back(independent_header(v, deck.units));
+  for (const SearchColumn& c : columns) headers.push_back(column_header(c, deck.units));
   std::filesystem::create_directories(out_dir);
   output::write_file_atomically(out_dir / "iterations.csv", output::iterations_csv(iterations, headers));
-  return run_trajectory(model.deck_at(result.u), out_dir, search_record(definition, result));
+  // A decomposition's answer is the full problem's point behind the final master point.
+  const bool solved = decomposed && decomposed->solved(result.final_values);
+  const std::vector<double> u = solved ? decomposed->full_variables(result.final_values)
+                                : decomposed ? decomposed->last_full_variables() : result.u;
+  const optimize::Evaluation unsolved{.cost = 0.0, .constraint_values = {}, .failure = "no subproblem solution",
+                                      .work = 0, .memo = {}, .evaluations = 0};
+  const optimize::Evaluation& values = solved       ? decomposed->full_evaluation(result.final_values)
+                                       : decomposed ? unsolved
+                                                    : result.final_values;
+  return run_trajectory(trajectories.deck_at(u), out_dir, search_record(definition, result, u, values));
 }
 
 }  // namespace openpost::app

@@ -3,6 +3,10 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
+#include <map>
+#include <utility>
+
 #include "deck_builder.hpp"
 #include "input_reference.hpp"
 #include "openpost/input/deck_messages.hpp"
@@ -17,6 +21,55 @@ const Phase* phase_at(const std::vector<Phase>& phases, double number) {
   for (const Phase& p : phases)
     if (p.event_number == number) return &p;
   return nullptr;
+}
+
+// Decomposition (Appendix A): each segment's subproblem square, of equalities, and a master
+// problem with a variable.
+void check_decomposition(const BoundGroup& search, Diagnostics& out) {
+  const InputSet& s = search.values;
+  const auto loc_of = [&](InputId id) -> const SourceLoc& {
+    const InputValue* v = s.find(id);
+    return v ? v->loc : search.loc;
+  };
+  constexpr InputId kControlSegment = input_id("INDSEG");
+  constexpr InputId kConstraintSegment = input_id("DEPSEG");
+  constexpr InputId kTargetVaries = input_id("TGTVAR");
+  std::map<std::int64_t, std::pair<std::size_t, std::size_t>> sizes;  // segment: controls, constraints
+  std::size_t master_variables = 0;
+  for (std::size_t i = 1; i <= s.element_count(input_id("INDVR")); ++i) {
+    if (!s.element(input_id("INDVR"), i)) continue;
+    const std::int64_t k = s.integer(kControlSegment, i).value_or(0);
+    if (k > 0) {
+      ++sizes[k].first;
+    } else {
+      ++master_variables;
+    }
+  }
+  for (std::size_t j = 1; j <= s.element_count(input_id("DEPVR")); ++j) {
+    if (!s.element(input_id("DEPVR"), j)) continue;
+    const std::int64_t k = s.integer(kConstraintSegment, j).value_or(0);
+    const bool varies = s.integer(kTargetVaries, j).value_or(0) == 1;
+    if (k == 0) {
+      if (varies)
+        report(out, make_diagnostic(msg::kSearchTargetNotInSegment, j, j, j), loc_of(kTargetVaries),
+               fmt::format("$SEARCH / TGTVAR({})", j), fmt::format("DEPSEG({}) = <segment> or TGTVAR({}) = 0", j, j));
+      continue;
+    }
+    ++sizes[k].second;
+    if (varies) ++master_variables;
+    if (const std::int64_t type = s.integer(input_id("IDEPVR"), j).value_or(0); type != 0)
+      report(out, make_diagnostic(msg::kSearchSegmentInequality, j, k, j, type), loc_of(kConstraintSegment),
+             fmt::format("$SEARCH / DEPSEG({})", j), fmt::format("DEPSEG({}) = 0 or IDEPVR({}) = 0", j, j));
+  }
+  if (sizes.empty()) return;
+  for (const auto& [k, size] : sizes)
+    if (size.first != size.second)
+      report(out, make_diagnostic(msg::kSearchSegmentNotSquare, k, size.first, size.second),
+             loc_of(size.first < size.second ? kConstraintSegment : kControlSegment), "$SEARCH / INDSEG, DEPSEG",
+             fmt::format("as many INDSEG(i) = {} as DEPSEG(j) = {}", k, k));
+  if (master_variables == 0)
+    report(out, make_diagnostic(msg::kSearchNoMasterVariable), loc_of(kControlSegment), "$SEARCH / INDSEG",
+           "INDSEG(i) = 0 for a master-problem control, or TGTVAR(j) = 1");
 }
 
 }  // namespace
@@ -84,6 +137,8 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
     check_partner(kConstraint, kTarget, j);
     check_event(kConstraintEvent, j);
   }
+
+  check_decomposition(search, out);
 
   constexpr InputId kSense = input_id("OPT");
   constexpr InputId kCost = input_id("OPTVAR");

@@ -22,6 +22,8 @@ SearchDefinition search_definition(const Deck& deck) {
   d.optimization_step = s.real(input_id("OPTSTP")).value_or(d.optimization_step);
   d.penalty_weight = s.real(input_id("PENWT")).value_or(d.penalty_weight);
   d.central_differences = s.text(input_id("DIFFS")).value_or("FORWARD") == "CENTRAL";
+  d.jacobian_reuse = s.real(input_id("JACFR")).value_or(d.jacobian_reuse);
+  d.max_newton_iterations = static_cast<std::size_t>(s.integer(input_id("NRITR")).value_or(20));
   for (std::size_t i = 1; i <= s.element_count(input_id("INDVR")); ++i) {
     const std::optional<std::string> text = s.text(input_id("INDVR"), i);
     if (!text) continue;
@@ -34,7 +36,7 @@ SearchDefinition search_definition(const Deck& deck) {
     v.input = ref->input;
     v.element = ref->element;
     v.dimension = deck.phases[v.phase].inputs.dimension_of(ref->input, ref->element);
-    // U, PERT, UMIN and UMAX are bound in the dimension of the input INDVR names; one whose dimension comes
+    // U, PERT, UMIN, UMAX and USCALE are bound in the dimension of the input INDVR names; one whose dimension comes
     // from another input of its event (VALUE from CRITR) is known only here, so they are still
     // in deck units and are converted now.
     const bool from_event = !input_spec(ref->input).dimension_from.input.empty();
@@ -47,6 +49,8 @@ SearchDefinition search_definition(const Deck& deck) {
     v.perturbation_si = si(s.real(input_id("PERT"), i));
     v.lower_si = si(s.real(input_id("UMIN"), i));
     v.upper_si = si(s.real(input_id("UMAX"), i));
+    v.scale_si = si(s.real(input_id("USCALE"), i));
+    v.segment = static_cast<std::size_t>(s.integer(input_id("INDSEG"), i).value_or(0));
     d.independents.push_back(std::move(v));
   }
   for (std::size_t j = 1; j <= s.element_count(input_id("DEPVR")); ++j) {
@@ -56,7 +60,9 @@ SearchDefinition search_definition(const Deck& deck) {
                              .event = s.real(input_id("DEPPH"), j).value_or(1.0),
                              .target_si = s.real(input_id("DEPVAL"), j).value_or(0.0),
                              .tolerance_si = s.real(input_id("DEPTL"), j),
-                             .type = static_cast<int>(s.integer(input_id("IDEPVR"), j).value_or(0))});
+                             .type = static_cast<int>(s.integer(input_id("IDEPVR"), j).value_or(0)),
+                             .segment = static_cast<std::size_t>(s.integer(input_id("DEPSEG"), j).value_or(0)),
+                             .target_varies = s.integer(input_id("TGTVAR"), j).value_or(0) == 1});
   }
   if (const std::optional<VariableId> cost = s.variable(input_id("OPTVAR")))
     d.cost = SearchCost{.variable = *cost,
@@ -64,6 +70,12 @@ SearchDefinition search_definition(const Deck& deck) {
                         .maximize = s.text(input_id("OPT")).value_or("MIN") == "MAX",
                         .scale = s.real(input_id("WOPT")).value_or(1.0)};
   return d;
+}
+
+bool SearchDefinition::decomposed() const {
+  for (const SearchIndependent& v : independents)
+    if (v.segment > 0) return true;
+  return false;
 }
 
 void set_input(Deck& deck, std::size_t phase, InputId input, std::size_t element, double value_si) {

@@ -12,5 +12,6 @@ openpost_add_domain(optimize
     slsqp.cpp
     search.cpp
     trajectory_model.cpp
+    decomposition.cpp
   DEPENDS core math events sim input
   LIBS NLopt::nlopt OpenMP::OpenMP_CXX fmt::fmt)

@@ -11,8 +11,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 }  // namespace
 
 Scaling::Scaling(const ProblemSpec& spec) : spec_(spec) {
-  for (const IndependentVariable& v : spec_.variables)
-    variable_weights_.push_back(v.start != 0.0 ? 1.0 / std::abs(v.start) : 1.0);  // Eq. VIII-34
+  for (const IndependentVariable& v : spec_.variables) {
+    if (v.scale)
+      variable_weights_.push_back(1.0 / *v.scale);
+    else
+      variable_weights_.push_back(v.start != 0.0 ? 1.0 / std::abs(v.start) : 1.0);  // Eq. VIII-34
+  }
 }
 
 std::vector<double> Scaling::scaled_variables(std::span<const double> u) const {
@@ -41,16 +45,22 @@ double Scaling::scaled_upper(std::size_t i) const {
   return upper ? *upper * variable_weights_[i] : kInf;
 }
 
-double Scaling::scaled_cost(double cost) const {
+double Scaling::cost_weight() const {
   if (!spec_.cost) return 0.0;
-  const double sign = spec_.sense == Sense::maximize ? -1.0 : 1.0;
-  return sign * spec_.cost_scale * cost;  // Eq. VIII-31
+  return (spec_.sense == Sense::maximize ? -1.0 : 1.0) * spec_.cost_scale;  // Eq. VIII-31
 }
+
+double Scaling::constraint_weight(std::size_t j) const {
+  const Constraint& c = spec_.constraints[j];
+  return (c.kind == ConstraintKind::at_most ? -1.0 : 1.0) / c.tolerance;  // Eqs. VIII-2, VIII-32, VIII-35
+}
+
+double Scaling::scaled_cost(double cost) const { return cost_weight() * cost; }
 
 double Scaling::scaled_constraint(std::size_t j, double value) const {
   const Constraint& c = spec_.constraints[j];
-  const double from_target = c.kind == ConstraintKind::at_most ? c.target - value : value - c.target;
-  return from_target / c.tolerance;  // Eqs. VIII-2, VIII-32, VIII-35
+  const double sign = c.kind == ConstraintKind::at_most ? -1.0 : 1.0;
+  return sign * (value - c.target) / c.tolerance;  // as constraint_weight(j), rounded once
 }
 
 bool Scaling::met(std::size_t j, double scaled) const {

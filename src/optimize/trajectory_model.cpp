@@ -110,6 +110,7 @@ ProblemSpec problem_spec(const input::SearchDefinition& definition) {
     spec.variables.push_back({.name = fmt::format("{} of event {}", v.name, v.event),
                               .start = v.start_si,
                               .perturbation = v.perturbation_si.value_or(1e-6 * std::max(std::abs(v.start_si), 1.0)),
+                              .scale = v.scale_si,
                               .lower = v.lower_si,
                               .upper = v.upper_si});
   }

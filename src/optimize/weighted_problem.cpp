@@ -29,7 +29,7 @@ WeightedPoint WeightedProblem::evaluate_near(std::span<const double> w, std::siz
 WeightedPoint WeightedProblem::weighed(std::span<const double> w, Evaluation raw) const {
   WeightedPoint p;
   p.w.assign(w.begin(), w.end());
-  ++evaluations_;
+  evaluations_ += raw.evaluations;
   work_ += raw.work;
   p.raw = std::move(raw);
   if (p.raw.failure) return p;
@@ -46,17 +46,51 @@ WeightedPoint WeightedProblem::weighed(std::span<const double> w, Evaluation raw
 
 Sensitivities WeightedProblem::sensitivities(const WeightedPoint& at, DifferenceScheme scheme,
                                              std::size_t threads) const {
+  if (const std::optional<ModelDerivatives> own =
+          model_.derivatives(scaling_.physical_variables(at.w), at.raw, scheme, threads)) {
+    evaluations_ += own->evaluations;
+    work_ += own->work;
+    return weighed(*own);
+  }
+  std::vector<std::size_t> all(variable_count());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  return differenced(at, scheme, threads, all);
+}
+
+Sensitivities WeightedProblem::weighed(const ModelDerivatives& raw) const {
+  Sensitivities s;
+  if (!raw.failure.empty()) {
+    s.failure = raw.failure;
+    return s;
+  }
+  const auto n = static_cast<Eigen::Index>(variable_count()), m = static_cast<Eigen::Index>(constraint_count());
+  if (raw.cost_gradient.size() != n || raw.jacobian.rows() != m || raw.jacobian.cols() != n) {
+    s.failure = fmt::format("the model gave {}x{} derivatives for {} constraints and {} variables",
+                            raw.jacobian.rows(), raw.jacobian.cols(), m, n);
+    return s;
+  }
+  // dP/dw_i = W_F dF/du_i / W_u,ii; dg_j/dw_i = W_e,jj dc_j/du_i / W_u,ii.
+  Eigen::VectorXd per_variable(n), per_constraint(m);
+  for (Eigen::Index i = 0; i < n; ++i) per_variable(i) = 1.0 / scaling_.variable_weight(static_cast<std::size_t>(i));
+  for (Eigen::Index j = 0; j < m; ++j) per_constraint(j) = scaling_.constraint_weight(static_cast<std::size_t>(j));
+  s.cost_gradient = scaling_.cost_weight() * raw.cost_gradient.cwiseProduct(per_variable);
+  s.jacobian = per_constraint.asDiagonal() * raw.jacobian * per_variable.asDiagonal();
+  return s;
+}
+
+Sensitivities WeightedProblem::differenced(const WeightedPoint& at, DifferenceScheme scheme, std::size_t threads,
+                                           std::span<const std::size_t> variables) const {
   const std::size_t n = variable_count(), m = constraint_count();
   const bool central = scheme == DifferenceScheme::central;
-  // Trial k: variable k / sides, plus (k even or forward) or minus (k odd, central).
+  // Trial k: variable variables[k / sides], plus (k even or forward) or minus (k odd, central).
   const std::size_t sides = central ? 2 : 1;
-  std::vector<WeightedPoint> trials(n * sides);
+  std::vector<WeightedPoint> trials(variables.size() * sides);
   const auto count = static_cast<std::int64_t>(trials.size());
   const int team = threads > 0 ? static_cast<int>(threads) : omp_get_num_procs();
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
   for (std::int64_t k = 0; k < count; ++k) {
     const auto trial = static_cast<std::size_t>(k);
-    const std::size_t i = trial / sides;
+    const std::size_t i = variables[trial / sides];
     const double h = scaling_.scaled_perturbation(i);
     std::vector<double> w = at.w;
     w[i] = at.w[i] + (trial % sides == 0 ? h : -h);
@@ -69,9 +103,10 @@ Sensitivities WeightedProblem::sensitivities(const WeightedPoint& at, Difference
   Sensitivities s;
   s.cost_gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   s.jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));
-  for (std::size_t i = 0; i < n; ++i) {
-    const WeightedPoint& plus = trials[i * sides];
-    const WeightedPoint& base = central ? trials[i * sides + 1] : at;
+  for (std::size_t k = 0; k < variables.size(); ++k) {
+    const std::size_t i = variables[k];
+    const WeightedPoint& plus = trials[k * sides];
+    const WeightedPoint& base = central ? trials[k * sides + 1] : at;
     for (const WeightedPoint* p : {&plus, &base})
       if (p->raw.failure) {
         s.failure = fmt::format("perturbing {}: {}", scaling_.spec().variables[i].name, *p->raw.failure);

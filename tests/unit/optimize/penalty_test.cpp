@@ -21,12 +21,12 @@ namespace {
 class ClosestPointOnALine final : public Model {
  public:
   [[nodiscard]] Evaluation evaluate(std::span<const double> x) const override {
-    return {.cost = x[0] * x[0] + x[1] * x[1], .constraint_values = {x[0] + x[1]}, .failure = {}, .work = 0, .memo = {}};
+    return {.cost = x[0] * x[0] + x[1] * x[1], .constraint_values = {x[0] + x[1]}, .failure = {}, .work = 0, .memo = {}, .evaluations = 1};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;
-    s.variables = {{.name = "x1", .start = 0.3, .perturbation = 1e-7, .lower = {}, .upper = {}},
-                   {.name = "x2", .start = -0.2, .perturbation = 1e-7, .lower = {}, .upper = {}}};
+    s.variables = {{.name = "x1", .start = 0.3, .perturbation = 1e-7, .scale = {}, .lower = {}, .upper = {}},
+                   {.name = "x2", .start = -0.2, .perturbation = 1e-7, .scale = {}, .lower = {}, .upper = {}}};
     s.constraints = {{.name = "sum", .kind = ConstraintKind::equal, .target = 1.0, .tolerance = tolerance}};
     s.cost = "f";
     return s;

@@ -84,7 +84,7 @@ TEST(Pga, FailedTrialsCutTheStepInsteadOfEndingTheSearch) {
   class FailingBeyond final : public Model {
    public:
     [[nodiscard]] Evaluation evaluate(std::span<const double> x) const override {
-      if (x[0] > 0.8) return {.cost = 0.0, .constraint_values = {}, .failure = "event 3 never reached", .work = 0, .memo = {}};
+      if (x[0] > 0.8) return {.cost = 0.0, .constraint_values = {}, .failure = "event 3 never reached", .work = 0, .memo = {}, .evaluations = 1};
       ++evaluated_;
       return test::RosenbrockDisk().evaluate(x);
     }
@@ -101,7 +101,7 @@ TEST(Pga, AFailingStartEndsTheSearchWithItsReason) {
   class Failing final : public Model {
    public:
     [[nodiscard]] Evaluation evaluate(std::span<const double>) const override {
-      return {.cost = 0.0, .constraint_values = {}, .failure = "event 6 never reached", .work = 0, .memo = {}};
+      return {.cost = 0.0, .constraint_values = {}, .failure = "event 6 never reached", .work = 0, .memo = {}, .evaluations = 1};
     }
   };
   const SearchResult r = solve_pga(Failing(), test::RosenbrockDisk::spec(1e-6), settings(10));

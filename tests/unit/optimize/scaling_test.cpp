@@ -11,8 +11,8 @@ namespace {
 
 TEST(Scaling, PercentageScalingOfTheIndependentVariables) {
   ProblemSpec spec;
-  spec.variables = {{.name = "a", .start = -4.0, .perturbation = 0.1, .lower = -8.0, .upper = {}},
-                    {.name = "b", .start = 0.0, .perturbation = 0.5, .lower = {}, .upper = {}}};
+  spec.variables = {{.name = "a", .start = -4.0, .perturbation = 0.1, .scale = {}, .lower = -8.0, .upper = {}},
+                    {.name = "b", .start = 0.0, .perturbation = 0.5, .scale = {}, .lower = {}, .upper = {}}};
   const Scaling s(spec);
   const std::vector<double> w = s.scaled_variables(std::vector<double>{-4.0, 3.0});
   EXPECT_DOUBLE_EQ(w[0], -1.0);  // u / |u_0|: the start is -1
@@ -21,6 +21,17 @@ TEST(Scaling, PercentageScalingOfTheIndependentVariables) {
   EXPECT_DOUBLE_EQ(s.scaled_perturbation(0), 0.025);
   EXPECT_DOUBLE_EQ(s.scaled_lower(0), -2.0);
   EXPECT_TRUE(std::isinf(s.scaled_upper(0)));
+}
+
+TEST(Scaling, UscaleIsTheChangeThatCountsAsOne) {
+  // USCALE(i) replaces the percentage: W_u,ii = 1 / USCALE(i), whatever the start.
+  ProblemSpec spec;
+  spec.variables = {{.name = "c", .start = 0.002, .perturbation = 1e-6, .scale = 5e-4, .lower = {}, .upper = 0.004}};
+  const Scaling s(spec);
+  EXPECT_DOUBLE_EQ(s.scaled_variables(std::vector<double>{0.002})[0], 4.0);
+  EXPECT_DOUBLE_EQ(s.variable_weight(0), 2000.0);
+  EXPECT_DOUBLE_EQ(s.scaled_perturbation(0), 2e-3);
+  EXPECT_DOUBLE_EQ(s.scaled_upper(0), 8.0);
 }
 
 TEST(Scaling, ConstraintsInTolerancesSignedAsEqVIII2) {

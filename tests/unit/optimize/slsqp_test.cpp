@@ -72,7 +72,7 @@ TEST(Slsqp, AModelFailureEndsTheSearchWithItsReason) {
   class Failing final : public Model {
    public:
     [[nodiscard]] Evaluation evaluate(std::span<const double>) const override {
-      return {.cost = 0.0, .constraint_values = {}, .failure = "event 6 never reached", .work = 0, .memo = {}};
+      return {.cost = 0.0, .constraint_values = {}, .failure = "event 6 never reached", .work = 0, .memo = {}, .evaluations = 1};
     }
   };
   ProblemSpec spec = test::RosenbrockDisk::spec(1e-6);

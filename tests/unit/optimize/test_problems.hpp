@@ -17,12 +17,12 @@ class Hs71 final : public Model {
   [[nodiscard]] Evaluation evaluate(std::span<const double> x) const override {
     return {.cost = x[0] * x[3] * (x[0] + x[1] + x[2]) + x[2],
             .constraint_values = {x[0] * x[1] * x[2] * x[3], x[0] * x[0] + x[1] * x[1] + x[2] * x[2] + x[3] * x[3]},
-            .failure = {}, .work = 0, .memo = {}};
+            .failure = {}, .work = 0, .memo = {}, .evaluations = 1};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;
     for (double start : {1.0, 5.0, 5.0, 1.0})
-      s.variables.push_back({.name = "x", .start = start, .perturbation = 1e-7, .lower = 1.0, .upper = 5.0});
+      s.variables.push_back({.name = "x", .start = start, .perturbation = 1e-7, .scale = {}, .lower = 1.0, .upper = 5.0});
     s.constraints = {{.name = "product", .kind = ConstraintKind::at_least, .target = 25.0, .tolerance = tolerance},
                      {.name = "sum of squares", .kind = ConstraintKind::equal, .target = 40.0, .tolerance = tolerance}};
     s.cost = "f";
@@ -41,11 +41,11 @@ class RosenSuzuki final : public Model {
             .constraint_values = {8.0 - a * a - b * b - c * c - d * d - a + b - c + d,
                                   10.0 - a * a - 2.0 * b * b - c * c - 2.0 * d * d + a + d,
                                   5.0 - 2.0 * a * a - b * b - c * c - 2.0 * a + b + d},
-            .failure = {}, .work = 0, .memo = {}};
+            .failure = {}, .work = 0, .memo = {}, .evaluations = 1};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;
-    for (int i = 0; i < 4; ++i) s.variables.push_back({.name = "x", .start = 0.0, .perturbation = 1e-7, .lower = {}, .upper = {}});
+    for (int i = 0; i < 4; ++i) s.variables.push_back({.name = "x", .start = 0.0, .perturbation = 1e-7, .scale = {}, .lower = {}, .upper = {}});
     for (int j = 0; j < 3; ++j)
       s.constraints.push_back({.name = "g", .kind = ConstraintKind::at_least, .target = 0.0, .tolerance = tolerance});
     s.cost = "f";
@@ -64,11 +64,11 @@ class RosenbrockDisk final : public Model {
     const double valley = x[1] - x[0] * x[0];
     return {.cost = 100.0 * valley * valley + (1.0 - x[0]) * (1.0 - x[0]),
             .constraint_values = {x[0] * x[0] + x[1] * x[1]},
-            .failure = {}, .work = 0, .memo = {}};
+            .failure = {}, .work = 0, .memo = {}, .evaluations = 1};
   }
   static ProblemSpec spec(double tolerance) {
     ProblemSpec s;
-    for (int i = 0; i < 2; ++i) s.variables.push_back({.name = "x", .start = 0.0, .perturbation = 1e-8, .lower = {}, .upper = {}});
+    for (int i = 0; i < 2; ++i) s.variables.push_back({.name = "x", .start = 0.0, .perturbation = 1e-8, .scale = {}, .lower = {}, .upper = {}});
     s.constraints = {{.name = "radius", .kind = ConstraintKind::at_most, .target = 1.0, .tolerance = tolerance}};
     s.cost = "f";
     return s;

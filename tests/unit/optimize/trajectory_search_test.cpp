@@ -16,6 +16,8 @@
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/input/search_definition.hpp"
+#include "openpost/optimize/decomposition.hpp"
+#include "openpost/optimize/pga.hpp"
 #include "openpost/optimize/search.hpp"
 #include "openpost/optimize/trajectory_model.hpp"
 
@@ -69,12 +71,14 @@ std::string method_name(const testing::TestParamInfo<SearchMethod>& info) {
 
 // examples/hohmann_transfer_search.deck: the two-impulse transfer problem of
 // PgaFindsHohmannsTransferAmongTwoImpulseTransfers.
-input::Deck two_impulse_transfer() {
-  std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / "hohmann_transfer_search.deck");
+input::Deck read_example(const std::string& name) {
+  std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / name);
   std::stringstream text;
   text << in.rdbuf();
   return read(text.str());
 }
+
+input::Deck two_impulse_transfer() { return read_example("hohmann_transfer_search.deck"); }
 
 class Targeting : public testing::TestWithParam<SearchMethod> {};
 class Optimizing : public testing::TestWithParam<SearchMethod> {};
@@ -165,6 +169,63 @@ TEST(TrajectorySearch, PgaFindsHohmannsTransferAmongTwoImpulseTransfers) {
   EXPECT_NEAR(r.u[3] * kDeg, 180.0, 0.01);
   std::printf("two-impulse transfer: dv %.5f m/s (Hohmann %.5f), span %.6f deg, pitch %.6f deg\n", r.final_values.cost,
               kDv1 + kDv2, r.u[3] * kDeg, r.u[2] * kDeg);
+}
+
+TEST(TrajectorySearch, TheDeckGivesScalesSegmentsAndVaryingTargets) {
+  // USCALE reaches the problem; INDSEG, DEPSEG, TGTVAR, JACFR and NRITR the search definition.
+  const input::Deck deck = read(orbit(3) + R"(
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2300.0, ISPDV = 300.0 $END
+$GENDAT EVENT = 3, CRITR = 'TDURP', VALUE = 60.0 $END
+$SEARCH INDVR = 'DELV', 'VALUE', INDPH = 2, 3, PERT = 0.01, 0.01, USCALE = 2.0, INDSEG = 1, 0,
+        DEPVR = 'ALTA', DEPPH = 2, DEPVAL = 35786033.0, DEPTL = 1.0, DEPSEG = 1, TGTVAR = 1,
+        JACFR = 0.25, NRITR = 7 $END
+)");
+  const input::SearchDefinition d = input::search_definition(deck);
+  ASSERT_EQ(d.independents.size(), 2U);
+  EXPECT_EQ(d.independents[0].scale_si, 2.0);
+  EXPECT_FALSE(d.independents[1].scale_si);
+  EXPECT_EQ(problem_spec(d).variables[0].scale, 2.0);
+  EXPECT_EQ(d.independents[0].segment, 1U);
+  EXPECT_EQ(d.independents[1].segment, 0U);
+  EXPECT_EQ(d.constraints[0].segment, 1U);
+  EXPECT_TRUE(d.constraints[0].target_varies);
+  EXPECT_TRUE(d.decomposed());
+  EXPECT_EQ(d.jacobian_reuse, 0.25);
+  EXPECT_EQ(d.max_newton_iterations, 7U);
+}
+
+TEST(TrajectorySearch, DecompositionFindsHohmannsTransferThroughTheApoapsisTarget) {
+  // examples/hohmann_decomposition.deck: the two-impulse problem partitioned as Appendix A does.
+  // Segment 1: DELV of event 2 puts ALTA (just after it) on a target that is a master variable;
+  // segment 2: DELV and DVINCP of event 3 give GAMMAI = 0 and VELI = sqrt(mu / r2); master: the
+  // true anomaly VALUE of event 3 and the apoapsis target, with ALTITO = r2 - R_E there, for the
+  // least VIDEAL. The answer is Hohmann's: the apoapsis target on r2 - R_E, the burn at 180 deg.
+  // The segment constraints hold to their tolerances (VELI 0.01 m/s, GAMMAI 0.001 deg), so the
+  // total may fall short of Hohmann's by up to about 0.01 m/s; the span is flat to second order,
+  // asked to 0.01 deg; the apoapsis target to 200 m (ALTITO's tolerance, 100 m, at a flat 180 deg).
+  const input::Deck deck = read_example("hohmann_decomposition.deck");
+  const input::SearchDefinition d = input::search_definition(deck);
+  ASSERT_TRUE(d.decomposed());
+  const TrajectoryModel trajectories(deck, d);
+  const DecomposedModel model(trajectories, problem_spec(d),
+                              {.variable_segment = {1, 2, 2, 0},
+                               .constraint_segment = {1, 2, 2, 0},
+                               .target_varies = {true, false, false, false},
+                               .jacobian_reuse = d.jacobian_reuse,
+                               .max_newton_iterations = d.max_newton_iterations});
+  SearchSettings settings;
+  settings.max_iterations = d.max_iterations;
+  const SearchResult r = solve_pga(model, model.master_spec(), settings);
+  ASSERT_TRUE(r.converged) << r.reason;
+  constexpr double kDeg = 180.0 / std::numbers::pi;
+  EXPECT_NEAR(r.final_values.cost, kDv1 + kDv2, 0.01);
+  EXPECT_NEAR(r.u[0] * kDeg, 180.0, 0.01);
+  EXPECT_NEAR(r.u[1], kR2 - kRe, 200.0);
+  const std::vector<double> x = model.full_variables(r.final_values);
+  EXPECT_NEAR(x[0], kDv1, 0.01);
+  EXPECT_NEAR(x[1], kDv2, 0.01);
+  std::printf("decomposed two-impulse transfer: dv %.5f m/s (Hohmann %.5f), span %.6f deg, %zu iterations, %zu "
+              "trajectories\n", r.final_values.cost, kDv1 + kDv2, r.u[0] * kDeg, r.iterations, r.evaluations);
 }
 
 TEST(TrajectorySearch, ResumedAndParallelPerturbedTrajectoriesGiveTheSameJacobianWithFewerSteps) {

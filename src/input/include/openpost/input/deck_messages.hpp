@@ -91,6 +91,19 @@ inline constexpr MessageSpec kSearchBoundsCrossed{"SEARCH_BOUNDS_CROSSED", S::er
                                                   "UMIN({}) is above UMAX({}): INDVR({}) has no allowed value"};
 inline constexpr MessageSpec kSearchInputNotAtEvent{"SEARCH_INPUT_NOT_AT_EVENT", S::error,
                                                     "INDVR({}) = '{}' is set only in the first $GENDAT, not at event {}"};
+inline constexpr MessageSpec kSearchSegmentInequality{
+    "SEARCH_SEGMENT_INEQUALITY", S::error,
+    "DEPSEG({}) = {} puts an inequality (IDEPVR({}) = {}) in a segment: a subproblem's constraints are equalities"};
+inline constexpr MessageSpec kSearchTargetNotInSegment{
+    "SEARCH_TARGET_NOT_IN_SEGMENT", S::error,
+    "TGTVAR({}) = 1 but DEPVR({}) is a master-problem constraint (DEPSEG({}) = 0): only a segment's target can vary"};
+inline constexpr MessageSpec kSearchSegmentNotSquare{
+    "SEARCH_SEGMENT_NOT_SQUARE", S::error,
+    "segment {} has {} control(s) (INDSEG) for {} constraint(s) (DEPSEG): a subproblem needs as many of each"};
+inline constexpr MessageSpec kSearchNoMasterVariable{
+    "SEARCH_NO_MASTER_VARIABLE", S::error,
+    "every INDVR is a segment's control (INDSEG > 0) and no segment target varies (TGTVAR): the master problem has "
+    "no variable"};
 
 inline constexpr auto kAll = std::to_array<MessageSpec>({
     kDeckUnreadable, kDeckEmpty, kUnknownGroup, kMonteNotAvailable, kSearchRepeated, kUnknownInput,
@@ -104,7 +117,8 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kAeroReferenceAreaMissing, kJettisonTwice, kJettisonEventMissing, kJettisonEventInvalid,
     kImpulseGivenTwice, kImpulseIspMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
-    kSearchInputNotAtEvent, kSearchBoundsCrossed,
+    kSearchInputNotAtEvent, kSearchBoundsCrossed, kSearchSegmentInequality, kSearchTargetNotInSegment,
+    kSearchSegmentNotSquare, kSearchNoMasterVariable,
 });
 
 }  // namespace openpost::input::messages

@@ -210,6 +210,8 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
         .about("search", "lower bound of INDVR(i) (OpenPOST name; none when not given)"),
     real_input("UMAX").in(G::search).at(S::group).dimension_of("INDVR").array(kMaxSearchVariables)
         .about("search", "upper bound of INDVR(i) (OpenPOST name; none when not given)"),
+    real_input("USCALE").in(G::search).at(S::group).dimension_of("INDVR").above(0.0).array(kMaxSearchVariables)
+        .about("search", "scale of INDVR(i): the change that counts as one in the scaled variables (OpenPOST name; default |U(i)|, percentage scaling, or 1 where U(i) = 0)"),
     typed_input("DEPVR", V::variable).in(G::search).at(S::group).array(kMaxSearchVariables)
         .about("search", "constraint variables"),
     real_input("DEPPH").in(G::search).at(S::group).array(kMaxSearchVariables)
@@ -220,6 +222,16 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
         .about("search", "tolerance on DEPVR(j)"),
     typed_input("IDEPVR", V::integer).in(G::search).at(S::group).within(-1.0, 1.0).array(kMaxSearchVariables)
         .defaults("0").about("search", "constraint type: 0 equality, 1 DEPVR >= DEPVAL, -1 DEPVR <= DEPVAL"),
+    typed_input("INDSEG", V::integer).in(G::search).at(S::group).at_least(0.0).array(kMaxSearchVariables)
+        .defaults("0").about("search", "decomposition (Appendix A): the segment whose subproblem control INDVR(i) is; 0 a master-problem control (OpenPOST name)"),
+    typed_input("DEPSEG", V::integer).in(G::search).at(S::group).at_least(0.0).array(kMaxSearchVariables)
+        .defaults("0").about("search", "decomposition: the segment whose subproblem constraint DEPVR(j) is (an equality); 0 a master-problem constraint (OpenPOST name)"),
+    typed_input("TGTVAR", V::integer).in(G::search).at(S::group).within(0.0, 1.0).array(kMaxSearchVariables)
+        .defaults("0").about("search", "decomposition: 1 makes the target DEPVAL(j) of a segment constraint a master-problem variable, starting at DEPVAL(j) (OpenPOST name)"),
+    real_input("JACFR").in(G::search).at(S::group).above(0.0).at_most(1.0).defaults("0.5")
+        .about("search", "decomposition: a subproblem's Jacobian is kept while each Newton-Raphson step leaves at most this fraction of the error norm (Appendix A's p; OpenPOST name)"),
+    typed_input("NRITR", V::integer).in(G::search).at(S::group).at_least(1.0).defaults("20")
+        .about("search", "decomposition: Newton-Raphson iterations allowed a subproblem at each master point (OpenPOST name)"),
     // ---- $TABLE --------------------------------------------------------------------------------
     typed_input("NAME", V::text).in(G::table).at(S::group).about("table", "the table's name, by which inputs refer to it"),
     typed_input("ARGS", V::variable).in(G::table).at(S::group).array(3).about("table", "one to three argument variables"),

@@ -24,6 +24,8 @@ struct SearchIndependent {
   std::optional<double> perturbation_si;  // PERT(i)
   std::optional<double> lower_si;         // UMIN(i)
   std::optional<double> upper_si;         // UMAX(i)
+  std::optional<double> scale_si;         // USCALE(i)
+  std::size_t segment = 0;                // INDSEG(i): 0 a master-problem control
   Dimension dimension = Dimension::dimensionless;
 };
 
@@ -33,6 +35,8 @@ struct SearchDependent {
   double target_si = 0.0;
   std::optional<double> tolerance_si;  // DEPTL(j)
   int type = 0;                        // IDEPVR(j): 0 equality, 1 >=, -1 <=
+  std::size_t segment = 0;             // DEPSEG(j): 0 a master-problem constraint
+  bool target_varies = false;          // TGTVAR(j)
 };
 
 struct SearchCost {
@@ -50,9 +54,13 @@ struct SearchDefinition {
   double optimization_step = 0.1;    // OPTSTP
   double penalty_weight = 1.0;       // PENWT
   bool central_differences = false;  // DIFFS = 'CENTRAL'
+  double jacobian_reuse = 0.5;       // JACFR
+  std::size_t max_newton_iterations = 20;  // NRITR
   std::vector<SearchIndependent> independents;
   std::vector<SearchDependent> constraints;
   std::optional<SearchCost> cost;  // none: targeting only
+  // Decomposition into segment subproblems (Appendix A): some INDSEG(i) > 0.
+  [[nodiscard]] bool decomposed() const;
 };
 
 // The deck's $SEARCH (the deck must have one; the deck reader has checked it).

@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include "openpost/core/linear_algebra.hpp"
+
 namespace openpost::optimize {
 
 // IDEPVR: 0 equality, 1 DEPVR >= DEPVAL, -1 DEPVR <= DEPVAL.
@@ -25,6 +27,9 @@ struct IndependentVariable {
   std::string name;           // for messages and summaries, e.g. "PITPC(2) of event 2"
   double start = 0.0;         // U(i)
   double perturbation = 0.0;  // PERT(i): the finite-difference step, > 0
+  // USCALE(i): the change that counts as one in the scaled variables (W_u,ii = 1 / scale); none:
+  // percentage scaling, |start| (Eq. VIII-34).
+  std::optional<double> scale;
   std::optional<double> lower;
   std::optional<double> upper;
 };
@@ -64,6 +69,25 @@ struct Evaluation {
   std::optional<std::string> failure;
   std::size_t work = 0;  // what it cost the model (a trajectory: integration steps); 0 if not counted
   std::shared_ptr<const EvaluationMemo> memo;  // for evaluate_near(); may be null
+  // The model's own evaluations it took: 1 for a trajectory; a decomposed master point
+  // (decomposition.hpp) counts every trajectory of its subproblems.
+  std::size_t evaluations = 1;
+};
+
+enum class DifferenceScheme {
+  forward,  // (f(w + h e_i) - f(w)) / h: one evaluation per variable
+  central,  // (f(w + h e_i) - f(w - h e_i)) / 2h: two, second-order accurate
+};
+
+// The first derivatives at an evaluation that a model computes itself, raw: dF/du and dc/du
+// (rows: constraints, columns: variables); or why there are none (failure not empty). Their cost
+// is counted as for an evaluation.
+struct ModelDerivatives {
+  Eigen::VectorXd cost_gradient;
+  Eigen::MatrixXd jacobian;
+  std::string failure;
+  std::size_t evaluations = 0;
+  std::size_t work = 0;
 };
 
 // What the search drives. evaluate() must be safe to call from several threads at once (the
@@ -84,6 +108,14 @@ class Model {
   [[nodiscard]] virtual Evaluation evaluate_near(std::span<const double> u, [[maybe_unused]] std::size_t changed,
                                                  [[maybe_unused]] const Evaluation& base) const {
     return evaluate(u);
+  }
+  // The derivatives at `at`, the evaluation of u, when the model has its own (a decomposed master
+  // problem's constrained derivatives); none, the default: the search differences evaluations.
+  [[nodiscard]] virtual std::optional<ModelDerivatives> derivatives([[maybe_unused]] std::span<const double> u,
+                                                                   [[maybe_unused]] const Evaluation& at,
+                                                                   [[maybe_unused]] DifferenceScheme scheme,
+                                                                   [[maybe_unused]] std::size_t threads) const {
+    return std::nullopt;
   }
 };
 

@@ -1,7 +1,8 @@
 #pragma once
 // POST's problem scaling (Eqs. VIII-30 to VIII-35): the methods search the weighted problem
 //   w   = [W_u] u      percentage scaling, W_u,ii = 1 / |u_i| at the start (VIII-34); 1 where the
-//                      start is 0, where the percentage is undefined
+//                      start is 0, where the percentage is undefined; or 1 / USCALE(i) where
+//                      the deck gives the variable's own scale
 //   P   = W_F F        W_F = WOPT (VIII-31), negated for a maximization: always a minimization
 //   g_j = [W_e] c_j    W_e,jj = 1 / tolerance_j (VIII-35), c_j measured from its target and signed
 //                      as in VIII-2: g_j = 0 for an equality, g_j >= 0 feasible for an inequality
@@ -26,6 +27,11 @@ class Scaling {
   // The bounds of variable i in scaled units (infinite when none).
   [[nodiscard]] double scaled_lower(std::size_t i) const;
   [[nodiscard]] double scaled_upper(std::size_t i) const;
+
+  // The weights themselves: dw_i/du_i, dP/dF (0 when there is no cost) and dg_j/dc_j.
+  [[nodiscard]] double variable_weight(std::size_t i) const { return variable_weights_[i]; }
+  [[nodiscard]] double cost_weight() const;
+  [[nodiscard]] double constraint_weight(std::size_t j) const;
 
   [[nodiscard]] double scaled_cost(double cost) const;
   [[nodiscard]] double scaled_constraint(std::size_t j, double value) const;

@@ -25,11 +25,6 @@ struct WeightedPoint {
   [[nodiscard]] bool ok() const { return !raw.failure; }
 };
 
-enum class DifferenceScheme {
-  forward,  // (f(w + h e_i) - f(w)) / h: one evaluation per variable
-  central,  // (f(w + h e_i) - f(w - h e_i)) / 2h: two, second-order accurate
-};
-
 // dP/dw and dg/dw (rows: constraints, columns: variables) at a point.
 struct Sensitivities {
   Eigen::VectorXd cost_gradient;
@@ -52,8 +47,12 @@ class WeightedProblem {
                                             const WeightedPoint& base) const;
   // The perturbed evaluations run on `threads` threads (0: one per core). Each is independent of
   // the others and the model deterministic, so the result is the same, bit for bit, on any number.
+  // A model with its own derivatives (Model::derivatives) gives them instead, weighted here.
   [[nodiscard]] Sensitivities sensitivities(const WeightedPoint& at, DifferenceScheme scheme,
                                             std::size_t threads = 1) const;
+  // By differences only, and only the columns of `variables` (the others are zero).
+  [[nodiscard]] Sensitivities differenced(const WeightedPoint& at, DifferenceScheme scheme, std::size_t threads,
+                                          std::span<const std::size_t> variables) const;
 
   // Model evaluations so far (nominal and perturbed), and their work (Evaluation::work).
   [[nodiscard]] std::size_t evaluations() const { return evaluations_.load(); }
@@ -61,6 +60,7 @@ class WeightedProblem {
 
  private:
   [[nodiscard]] WeightedPoint weighed(std::span<const double> w, Evaluation raw) const;
+  [[nodiscard]] Sensitivities weighed(const ModelDerivatives& raw) const;
 
   const Model& model_;
   Scaling scaling_;
