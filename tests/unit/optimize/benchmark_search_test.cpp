@@ -8,11 +8,19 @@
 // restriction of the collocation problem, so it reaches at most that, less its integration error:
 // the search on RK4 at DT = 1 s, at DT = 0.25 s and on RK8 ends within 1e-4 kg of the same mass
 // (7527.3198 kg), so "at most" is asked to 0.01 kg. The issue asks for 0.5 % of the optimum.
+//
+// Shuttle entry for maximum crossrange (README section 2; examples/shuttle_crossrange_search.deck):
+// the largest latitude at h = 80 000 ft with v = 2500 ft/s and gamma = -5 deg. The collocation
+// optimum is 34.1412 deg (Betts, as quoted by Dymos; PSOPT 34.14118). The deck's eighteen-
+// parameter steering (piecewise-linear alpha and bank) is again a restriction; its search on RK4
+// at DT = 1 s and at DT = 0.25 s ends within 1e-8 deg of the same latitude (34.0905 deg), so "at
+// most" is asked to 0.001 deg; 0.5 % of the optimum as the issue asks.
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -26,6 +34,7 @@ namespace openpost::optimize {
 namespace {
 
 constexpr double kCollocationOptimum_kg = 7529.712287;  // YAPSS, benchmark README section 1.5
+constexpr double kCrossrangeOptimum_deg = 34.1412;      // Betts via Dymos, benchmark README section 2.3
 
 input::Deck example(const std::string& name) {
   std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / name);
@@ -46,7 +55,7 @@ SearchResult search(const input::Deck& deck, PerturbedFlights perturbed) {
   settings.cost_tolerance = d.cost_tolerance;
   settings.variable_tolerance = d.variable_tolerance;
   settings.optimization_step = d.optimization_step;
-  return solve(SearchMethod::pga, model, problem_spec(d), settings);
+  return solve(*search_method(d.method), model, problem_spec(d), settings);
 }
 
 TEST(BenchmarkSearch, Delta3ToGtoApproachesTheCollocationOptimum) {
@@ -75,6 +84,21 @@ TEST(BenchmarkSearch, Delta3ToGtoApproachesTheCollocationOptimum) {
   EXPECT_LT(r.work, full.work);
   std::printf("integration steps: %zu with partial re-integration, %zu without: %.1f %% saved\n", r.work, full.work,
               100.0 * (1.0 - static_cast<double>(r.work) / static_cast<double>(full.work)));
+}
+
+TEST(BenchmarkSearch, ShuttleCrossrangeApproachesTheCollocationOptimum) {
+  const input::Deck deck = example("shuttle_crossrange_search.deck");
+  const SearchResult r = search(deck, PerturbedFlights::resumed);
+  ASSERT_TRUE(r.converged) << r.reason;
+  const double latitude_deg = r.final_values.cost * 180.0 / std::numbers::pi;  // GCLAT at event 9
+  EXPECT_NEAR(latitude_deg, kCrossrangeOptimum_deg, 0.005 * kCrossrangeOptimum_deg);
+  EXPECT_LE(latitude_deg, kCrossrangeOptimum_deg + 0.001);
+  EXPECT_LE(r.constraint_error, 1.0);  // VELR within 1 ft/s, GAMMAR within 0.01 deg
+  EXPECT_NEAR(r.final_values.constraint_values[0], 2500.0 * 0.3048, 0.3048);
+  std::printf("Shuttle crossrange: %.4f deg against the collocation optimum %.4f deg (%.3f %% short); %zu iterations, "
+              "%zu trajectories, %zu integration steps\n",
+              latitude_deg, kCrossrangeOptimum_deg, 100.0 * (kCrossrangeOptimum_deg - latitude_deg) / kCrossrangeOptimum_deg,
+              r.iterations, r.evaluations, r.work);
 }
 
 }  // namespace
