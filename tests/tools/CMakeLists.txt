@@ -57,6 +57,8 @@ openpost_cli_test(run_example_hohmann_transfer_search 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/hohmann_transfer_search.deck -o ${run_dir}/hohmann_transfer_search)
 openpost_cli_test(run_example_hohmann_decomposition 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/hohmann_decomposition.deck -o ${run_dir}/hohmann_decomposition)
+openpost_cli_test(run_example_goddard_rocket_search 0 "search converged" run
+  ${PROJECT_SOURCE_DIR}/examples/goddard_rocket_search.deck -o ${run_dir}/goddard_rocket_search)
 openpost_cli_test(run_example_delta3_gto_search 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/delta3_gto_search.deck -o ${run_dir}/delta3_gto_search)
 set(run_decks ${PROJECT_SOURCE_DIR}/tests/decks/run)

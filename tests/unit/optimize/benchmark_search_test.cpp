@@ -15,6 +15,11 @@
 // parameter steering (piecewise-linear alpha and bank) is again a restriction; its search on RK4
 // at DT = 1 s and at DT = 0.25 s ends within 1e-8 deg of the same latitude (34.0905 deg), so "at
 // most" is asked to 0.001 deg; 0.5 % of the optimum as the issue asks.
+//
+// Goddard rocket (README section 4.3; examples/goddard_rocket_search.deck): the highest altitude
+// with Tmax = 193.044 lbf; collocation optimum 18 550.8718638 ft (YAPSS, tolerance 1e-8). The
+// deck's throttle programme (full, two levels, coast) is a restriction; at fixed parameters its
+// apogee moves by 3e-5 ft from DT = 0.1 s to 0.005 s, so "at most" is asked to 0.01 ft.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -35,6 +40,7 @@ namespace {
 
 constexpr double kCollocationOptimum_kg = 7529.712287;  // YAPSS, benchmark README section 1.5
 constexpr double kCrossrangeOptimum_deg = 34.1412;      // Betts via Dymos, benchmark README section 2.3
+constexpr double kGoddardOptimum_ft = 18550.8718638;    // YAPSS, benchmark README section 4.3
 
 input::Deck example(const std::string& name) {
   std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / name);
@@ -99,6 +105,20 @@ TEST(BenchmarkSearch, ShuttleCrossrangeApproachesTheCollocationOptimum) {
               "%zu trajectories, %zu integration steps\n",
               latitude_deg, kCrossrangeOptimum_deg, 100.0 * (kCrossrangeOptimum_deg - latitude_deg) / kCrossrangeOptimum_deg,
               r.iterations, r.evaluations, r.work);
+}
+
+TEST(BenchmarkSearch, GoddardRocketApproachesTheCollocationOptimum) {
+  const input::Deck deck = example("goddard_rocket_search.deck");
+  const SearchResult r = search(deck, PerturbedFlights::resumed);
+  ASSERT_TRUE(r.converged) << r.reason;
+  const double apogee_ft = r.final_values.cost / 0.3048;  // ALTITO at event 5
+  EXPECT_NEAR(apogee_ft, kGoddardOptimum_ft, 0.005 * kGoddardOptimum_ft);
+  EXPECT_LE(apogee_ft, kGoddardOptimum_ft + 0.01);
+  EXPECT_GT(apogee_ft, 18342.6);  // full thrust to burn-out reaches only 18 342.6 ft: the throttling pays
+  EXPECT_LT(r.u[1], 1.0);         // the first throttle level is below full thrust
+  std::printf("Goddard rocket: %.4f ft against the collocation optimum %.4f ft (%.4f ft short); %zu iterations, "
+              "%zu trajectories\n", apogee_ft, kGoddardOptimum_ft, kGoddardOptimum_ft - apogee_ft, r.iterations,
+              r.evaluations);
 }
 
 }  // namespace
