@@ -71,12 +71,14 @@ std::string method_name(const testing::TestParamInfo<SearchMethod>& info) {
 
 // examples/hohmann_transfer_search.deck: the two-impulse transfer problem of
 // PgaFindsHohmannsTransferAmongTwoImpulseTransfers.
-input::Deck read_example(const std::string& name) {
-  std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / name);
+std::string read_text(const std::string& example) {
+  std::ifstream in(std::filesystem::path(OPENPOST_EXAMPLES_DIR) / example);
   std::stringstream text;
   text << in.rdbuf();
-  return read(text.str());
+  return text.str();
 }
+
+input::Deck read_example(const std::string& name) { return read(read_text(name)); }
 
 input::Deck two_impulse_transfer() { return read_example("hohmann_transfer_search.deck"); }
 
@@ -170,6 +172,42 @@ TEST(TrajectorySearch, PgaFindsHohmannsTransferAmongTwoImpulseTransfers) {
   std::printf("two-impulse transfer: dv %.5f m/s (Hohmann %.5f), span %.6f deg, pitch %.6f deg\n", r.final_values.cost,
               kDv1 + kDv2, r.u[3] * kDeg, r.u[2] * kDeg);
 }
+
+class AscentTargeting : public testing::TestWithParam<SearchMethod> {};
+
+TEST_P(AscentTargeting, AVacuumAscentHitsItsApogeePerigeeAndInclination) {
+  // examples/delta3_ascent.deck without its atmosphere, cut off after a stage-2 burn of VALUE
+  // seconds: from the deck's own steering (a 545 x 185 km orbit at 27.5 deg) to 400 x 200 km at
+  // 30 deg, varying the pitch-over rate, the stage-2 pitch rate, both yaws (the launch azimuth)
+  // and the burn's duration: five variables, three constraints, each to its tolerance.
+  std::string text = read_text("delta3_ascent.deck");
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    text.replace(at, from.size(), to);
+  };
+  replace("ATMOS = 'EXPONENTIAL', RHO0 = 1.225, HSCALE = 7200.0,", "ATMOS = 'NONE',");
+  replace("CRITR = 'ALTP', VALUE = 185000.0, ENGON(4)", "CRITR = 'TDURP', VALUE = 490.0, ENGON(4)");
+  text.append(R"(
+$SEARCH MAXITR = 30,
+  INDVR = 'PITPC(2)', 'YAWPC', 'PITPC(2)', 'YAWPC', 'VALUE', INDPH = 2, 1, 5, 5, 6,
+  PERT = 1.0E-5, 1.0E-4, 1.0E-6, 1.0E-4, 1.0E-3,
+  DEPVR = 'ALTA', 'ALTP', 'INC', DEPPH = 6, 6, 6,
+  DEPVAL = 400000.0, 200000.0, 30.0, DEPTL = 100.0, 100.0, 0.001 $END
+)");
+  const input::Deck deck = read(text);
+  const TrajectoryModel model(deck, input::search_definition(deck));
+  const SearchResult r = search(model, GetParam());
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_NEAR(r.final_values.constraint_values[0], 400000.0, 100.0);
+  EXPECT_NEAR(r.final_values.constraint_values[1], 200000.0, 100.0);
+  EXPECT_NEAR(r.final_values.constraint_values[2] * 180.0 / std::numbers::pi, 30.0, 0.001);
+  std::printf("vacuum ascent targeted (%s): %zu iterations, %zu trajectories\n",
+              testing::UnitTest::GetInstance()->current_test_info()->name(), r.iterations, r.evaluations);
+}
+
+INSTANTIATE_TEST_SUITE_P(TrajectorySearch, AscentTargeting,
+                         testing::Values(SearchMethod::target, SearchMethod::pga, SearchMethod::slsqp), method_name);
 
 TEST(TrajectorySearch, TheDeckGivesScalesSegmentsAndVaryingTargets) {
   // USCALE reaches the problem; INDSEG, DEPSEG, TGTVAR, JACFR and NRITR the search definition.
