@@ -62,16 +62,40 @@ function(openpost_add_domain domain)
   target_link_libraries(openpost_${domain} ${scope} ${dep_targets} ${ARG_LIBS})
   if(ARG_SOURCES)
     target_link_libraries(openpost_${domain} PRIVATE openpost_warnings)
-    openpost_precompile(openpost_${domain})
+    if(domain STREQUAL "core" OR "OpenMP::OpenMP_CXX" IN_LIST ARG_LIBS)
+      openpost_precompile(openpost_${domain})
+    else()
+      openpost_precompile(openpost_${domain} REUSE_FROM openpost_core)
+    endif()
+    if("OpenMP::OpenMP_CXX" IN_LIST ARG_LIBS)
+      set_property(GLOBAL APPEND PROPERTY OPENPOST_OPENMP_DOMAINS ${domain})
+    endif()
+    set_target_properties(openpost_${domain} PROPERTIES UNITY_BUILD ${OPENPOST_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
   endif()
 endfunction()
 
+# The domain libraries compile as unity builds (eight files to a translation unit), for build
+# time only: the heavy headers are parsed once per batch, which halves their build. A file's own
+# names in an anonymous namespace must therefore not collide with another's of its domain.
+option(OPENPOST_UNITY_BUILD "Compile the domain libraries as unity builds" ON)
+
 # Precompiles the heavy third-party headers nearly every file includes (Eigen through
 # core/linear_algebra.hpp, fmt), for build time only: each file still includes what it uses.
+# openpost_precompile(<target> [<more headers>...] | REUSE_FROM <target>): one precompiled header
+# serves every target compiled alike (openpost_core's the domain libraries, tests/'s anchor the
+# test programs), as building one costs as much as compiling several files; a target compiled
+# with OpenMP (whose _OPENMP changes what Eigen's headers declare) needs its own.
 option(OPENPOST_PRECOMPILE_HEADERS "Precompile Eigen, fmt (and GoogleTest in tests)" ON)
 function(openpost_precompile target)
-  if(OPENPOST_PRECOMPILE_HEADERS)
-    target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <fmt/format.h> <string> <vector> ${ARGN})
+  cmake_parse_arguments(ARG "" "REUSE_FROM" "" ${ARGN})
+  if(NOT OPENPOST_PRECOMPILE_HEADERS)
+    return()
+  endif()
+  if(ARG_REUSE_FROM)
+    target_precompile_headers(${target} REUSE_FROM ${ARG_REUSE_FROM})
+  else()
+    target_precompile_headers(${target} PRIVATE <Eigen/Core> <Eigen/Geometry> <fmt/format.h> <string> <vector>
+                              ${ARG_UNPARSED_ARGUMENTS})
   endif()
 endfunction()
 

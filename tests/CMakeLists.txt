@@ -1,10 +1,20 @@
+# The test programs share one precompiled header (GoogleTest, Eigen, fmt), built once here.
+add_library(openpost_test_pch OBJECT support/precompiled_header_anchor.cpp)
+target_link_libraries(openpost_test_pch PRIVATE openpost_core openpost_warnings GTest::gtest GTest::gmock)
+openpost_precompile(openpost_test_pch <gtest/gtest.h>)
+
 # openpost_add_unit_tests(<domain> <sources...>): one GoogleTest program per domain.
 function(openpost_add_unit_tests domain)
   set(target openpost_${domain}_tests)
   add_executable(${target} ${ARGN})
   target_link_libraries(${target} PRIVATE openpost_${domain} openpost_warnings GTest::gtest_main GTest::gmock)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
-  openpost_precompile(${target} <gtest/gtest.h>)
+  get_property(openmp_domains GLOBAL PROPERTY OPENPOST_OPENMP_DOMAINS)
+  if(domain IN_LIST openmp_domains)
+    openpost_precompile(${target} <gtest/gtest.h>)
+  else()
+    openpost_precompile(${target} REUSE_FROM openpost_test_pch)
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "${domain}." DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -22,10 +22,12 @@ namespace openpost::app {
 namespace {
 
 // The search block of summary.json: the method, the outcome, the cost, every constraint and
-// independent variable at the final point (u and its values: the deck's problem, also when the
-// search worked a decomposition's master problem).
+// independent variable at the final point (u, its values and the constraints' targets: the deck's
+// problem, also when the search worked a decomposition's master problem, whose varying targets
+// are the final ones).
 output::SearchRecord search_record(const input::SearchDefinition& definition, const optimize::SearchResult& result,
-                                   const std::vector<double>& u, const optimize::Evaluation& values) {
+                                   const std::vector<double>& u, const optimize::Evaluation& values,
+                                   const std::vector<double>& targets_si) {
   output::SearchRecord record;
   record.method = definition.method;
   record.converged = result.converged;
@@ -35,8 +37,8 @@ output::SearchRecord search_record(const input::SearchDefinition& definition, co
   for (std::size_t j = 0; j < definition.constraints.size(); ++j) {
     const input::SearchDependent& c = definition.constraints[j];
     const double value = j < values.constraint_values.size() ? values.constraint_values[j] : 0.0;
-    record.constraints.push_back({.variable = c.variable, .event = c.event, .value_si = value, .target_si = c.target_si,
-                                  .type = c.type});
+    record.constraints.push_back({.variable = c.variable, .event = c.event, .value_si = value,
+                                  .target_si = targets_si.at(j), .type = c.type});
   }
   for (std::size_t i = 0; i < definition.independents.size(); ++i) {
     const input::SearchIndependent& v = definition.independents[i];
@@ -179,7 +181,11 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   const optimize::Evaluation& values = solved       ? decomposed->full_evaluation(result.final_values)
                                        : decomposed ? unsolved
                                                     : result.final_values;
-  return run_trajectory(trajectories.deck_at(u), out_dir, search_record(definition, result, u, values));
+  std::vector<double> targets;
+  for (const input::SearchDependent& c : definition.constraints) targets.push_back(c.target_si);
+  for (std::size_t k = 0; decomposed && k < result.u.size(); ++k)
+    if (decomposed->is_target(k)) targets[decomposed->source(k)] = result.u[k];
+  return run_trajectory(trajectories.deck_at(u), out_dir, search_record(definition, result, u, values, targets));
 }
 
 }  // namespace openpost::app

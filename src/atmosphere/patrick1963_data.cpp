@@ -11,7 +11,7 @@ namespace {
 // X-53139, 1964) as tabulated for SVDS in JSC-08964 (atmosphere option IOP = 5), transcribed in
 // ../shared/reference/patrick_afb_1963_tabulated.csv (numerical_data.md 2.2). Not checked
 // against a scan of the original; adjacent levels agree with the hydrostatic equation.
-constexpr std::array<Patrick1963Row, 55> rows{{
+constexpr std::array<Patrick1963Row, 55> kPatrick1963Rows{{
     {0.0, 1017.0147, 1.1835467},
     {250.0, 988.29373, 1.1573534},
     {500.0, 960.22651, 1.1312045},
@@ -71,6 +71,6 @@ constexpr std::array<Patrick1963Row, 55> rows{{
 
 }  // namespace
 
-std::span<const Patrick1963Row> Patrick1963Atmosphere::tabulated_rows() { return rows; }
+std::span<const Patrick1963Row> Patrick1963Atmosphere::tabulated_rows() { return kPatrick1963Rows; }
 
 }  // namespace openpost::atmosphere

@@ -18,7 +18,7 @@ namespace {
 //   the COESA.jl and poliastro test suites, us1976_reference.csv), which the 2-km table steps
 //   over: between 99 and 101 km the profile bends sharply (the slope of ln p changes by 4 %
 //   within 1 km), and a cubic through 97-103 km alone misses it by 2.0e-3.
-constexpr std::array<Us1976TableRow, 88> rows{{
+constexpr std::array<Us1976TableRow, 88> kUs1976ThermosphereRows{{
     {86e3, 0.37338053, 28.952206},
     {87e3, 0.31259, 28.95},
     {88e3, 0.26173, 28.94},
@@ -111,6 +111,6 @@ constexpr std::array<Us1976TableRow, 88> rows{{
 
 }  // namespace
 
-std::span<const Us1976TableRow> Us1976Thermosphere::published_rows() { return rows; }
+std::span<const Us1976TableRow> Us1976Thermosphere::published_rows() { return kUs1976ThermosphereRows; }
 
 }  // namespace openpost::atmosphere

@@ -57,6 +57,11 @@ openpost_cli_test(run_example_hohmann_transfer_search 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/hohmann_transfer_search.deck -o ${run_dir}/hohmann_transfer_search)
 openpost_cli_test(run_example_hohmann_decomposition 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/hohmann_decomposition.deck -o ${run_dir}/hohmann_decomposition)
+# The summary gives a varying target (TGTVAR) at its final value, not the deck's start.
+openpost_output_file_test(run_example_hohmann_decomposition_summary ${run_dir}/hohmann_decomposition/summary.json
+  "\"variable\": \"ALTA\\[m\\]\",\n *\"event\": 2.0,\n *\"type\": \"=\",\n *\"value\": 357860[0-9.]*,\n *\"target\": 357860[0-9.]*,\n")
+set_tests_properties(app.run_example_hohmann_decomposition PROPERTIES FIXTURES_SETUP run_hohmann_decomposition)
+set_tests_properties(app.run_example_hohmann_decomposition_summary PROPERTIES FIXTURES_REQUIRED run_hohmann_decomposition)
 openpost_cli_test(run_example_goddard_rocket_search 0 "search converged" run
   ${PROJECT_SOURCE_DIR}/examples/goddard_rocket_search.deck -o ${run_dir}/goddard_rocket_search)
 openpost_cli_test(run_example_delta3_gto_search 0 "search converged" run
