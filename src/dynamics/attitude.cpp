@@ -66,7 +66,7 @@ Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, 
   // The angle of attack's cosine and sine: as commanded, else from the relative wind in body
   // axes, the first column of [AB] = [IB][IA]^T (Eqs. V-19, VII-8), as in its extraction.
   if (steered_set == guidance::AngleSet::aerodynamic) {
-    a.attack = {.cos = std::cos(values[kAlpha]), .sin = std::sin(values[kAlpha])};
+    a.attack = math::cos_sin(values[kAlpha]);
   } else {
     const Vec3 wind_B = a.C_BI * (C_GI.transpose() * frames.C_AG.row(0).transpose());
     const double n = std::sqrt(wind_B.x() * wind_B.x() + wind_B.z() * wind_B.z());

@@ -62,7 +62,8 @@ AuxiliaryGroups auxiliary_groups_of(const FlightModel& model, VariableId variabl
   AuxiliaryGroups g;
   g.position = std::ranges::find(kLatitudesLongitudes, variable) != kLatitudesLongitudes.end();
   g.heading = std::ranges::find(kHeadings, variable) != kHeadings.end();
-  g.orbit = category == "orbit";
+  g.apsides = variable == variable_id("ALTA") || variable == variable_id("ALTP");
+  g.orbit = category == "orbit" && !g.apsides;
   g.range = category == "range";
   g.attitude = (attitude.aerodynamic && is_unsteered_aerodynamic_angle(model, variable)) ||
                (attitude.euler && is_unsteered_euler_angle(model, variable));
@@ -99,9 +100,14 @@ void evaluate_auxiliary(const FlightModel& model, VariableValues& values, const 
   if (groups.orbit) {
     const orbit::ConicElements conic = orbit::conic_elements(r_I, v_I, model.planet.mu_m3_s2);
     orbit::set_conic_variables(conic, values);
-    const double surface_m = model.spheroid.surface_radius_m(conic.perigee_latitude_rad);
+    const double surface_m = model.spheroid.surface_radius_from_sin_lat_m(conic.u_perigee_I.z());
     values[variable_id("ALTP")] = conic.perigee_radius_m - surface_m;
     values[variable_id("ALTA")] = conic.apogee_radius_m - surface_m;
+  } else if (groups.apsides) {
+    const orbit::Apsides apsides = orbit::apsides(r_I, v_I, model.planet.mu_m3_s2);
+    const double surface_m = model.spheroid.surface_radius_from_sin_lat_m(apsides.sin_perigee_latitude);
+    values[variable_id("ALTP")] = apsides.perigee_radius_m - surface_m;
+    values[variable_id("ALTA")] = apsides.apogee_radius_m - surface_m;
   }
 
   // Dot-product downrange (p. VII-2): the angle between the initial and the current position in

@@ -4,9 +4,7 @@
 
 namespace openpost::math {
 
-Mat3 elementary_rotation(Axis axis, double angle_rad) {
-  return elementary_rotation(axis, CosSin{.cos = std::cos(angle_rad), .sin = std::sin(angle_rad)});
-}
+Mat3 elementary_rotation(Axis axis, double angle_rad) { return elementary_rotation(axis, cos_sin(angle_rad)); }
 
 Mat3 elementary_rotation(Axis axis, CosSin angle) {
   const double s = angle.sin, c = angle.cos;
@@ -31,9 +29,9 @@ Mat3 make_C_LI(double launch_lat_rad, double launch_inertial_lon_rad, double lau
 }
 
 Mat3 make_C_BL(const InertialEulerAngles& angles) {
-  const double sf = std::sin(angles.roll_rad), cf = std::cos(angles.roll_rad);
-  const double sy = std::sin(angles.yaw_rad), cy = std::cos(angles.yaw_rad);
-  const double sq = std::sin(angles.pitch_rad), cq = std::cos(angles.pitch_rad);
+  const auto [cf, sf] = cos_sin(angles.roll_rad);
+  const auto [cy, sy] = cos_sin(angles.yaw_rad);
+  const auto [cq, sq] = cos_sin(angles.pitch_rad);
   Mat3 C;  // Eq. III-5
   C << cq * cy, cq * sy * cf + sq * sf, cq * sy * sf - sq * cf,
        -sy, cy * cf, cy * sf,
@@ -66,9 +64,9 @@ Mat3 make_C_GI(const Vec3& r_I) {
 }
 
 Mat3 make_C_BG(const RelativeEulerAngles& angles) {
-  const double sy = std::sin(angles.yaw_rad), cy = std::cos(angles.yaw_rad);
-  const double sq = std::sin(angles.pitch_rad), cq = std::cos(angles.pitch_rad);
-  const double sf = std::sin(angles.roll_rad), cf = std::cos(angles.roll_rad);
+  const auto [cy, sy] = cos_sin(angles.yaw_rad);
+  const auto [cq, sq] = cos_sin(angles.pitch_rad);
+  const auto [cf, sf] = cos_sin(angles.roll_rad);
   Mat3 C;  // Eq. III-7
   C << cq * cy, cq * sy, -sq,
        sf * sq * cy - cf * sy, sf * sq * sy + cf * cy, sf * cq,
@@ -87,9 +85,9 @@ Mat3 make_C_AG(double azimuth_rad, double flight_path_angle_rad) {
 }
 
 Mat3 make_C_BA(const AerodynamicAngles& angles) {
-  const double ss = std::sin(angles.bank_rad), cs = std::cos(angles.bank_rad);
-  const double sb = std::sin(angles.sideslip_rad), cb = std::cos(angles.sideslip_rad);
-  const double sa = std::sin(angles.attack_rad), ca = std::cos(angles.attack_rad);
+  const auto [cs, ss] = cos_sin(angles.bank_rad);
+  const auto [cb, sb] = cos_sin(angles.sideslip_rad);
+  const auto [ca, sa] = cos_sin(angles.attack_rad);
   Mat3 C;  // Eq. III-9
   C << ca * cb, -ca * sb * cs + sa * ss, -ca * sb * ss - sa * cs,
        sb, cb * cs, cb * ss,

@@ -113,74 +113,119 @@ void set_parabolic(ConicElements& c, const Vec3& u_r, const Vec3& u_theta, doubl
   set_open(c, u_r, u_theta);
 }
 
+// What the elements and the apsides share (VII-1): energy, a, h, p, the conic's type and its
+// degenerate cases, e from e cos(theta) and e sin(theta), the orbit plane's axes; no angle yet.
+struct Shape {
+  double r = 0.0, v = 0.0, rv = 0.0;  // |r|, |V|, r.V
+  Vec3 u_r = Vec3::Zero();
+  double energy = 0.0, a = 0.0, h = 0.0, p = 0.0;
+  Vec3 h_I = Vec3::Zero();
+  ConicType type = ConicType::elliptic;
+  bool rectilinear = false, circular = false, equatorial = false;
+  double e = 1.0, e_cos = 0.0, e_sin = 0.0;  // e, e cos(theta), e sin(theta)
+  Vec3 u_theta = Vec3::Zero();               // in the orbit plane, 90 deg ahead of r: u_h x u_r
+  Vec3 u_node = Vec3::UnitX();               // equatorial convention: node on the x axis
+  double sin_inclination_h = 0.0;            // |z x h| = h sin i
+};
+
+Shape shape_of(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu) {
+  check_inputs(r_I_m, v_I_m_s, mu);
+  Shape s;
+  s.r = r_I_m.norm();
+  s.v = v_I_m_s.norm();
+  s.rv = r_I_m.dot(v_I_m_s);
+  s.u_r = r_I_m / s.r;
+  s.energy = 0.5 * s.v * s.v - mu / s.r;
+  s.a = s.energy != 0.0 ? -mu / (2.0 * s.energy) : kInf;
+  s.h_I = r_I_m.cross(v_I_m_s);
+  s.h = s.h_I.norm();
+  s.p = s.h * s.h / mu;
+  const double normalized_energy = 2.0 * s.energy * s.r / mu;  // = -r/a
+  if (std::abs(normalized_energy) < kParabolicEnergy)
+    s.type = ConicType::parabolic;
+  else
+    s.type = normalized_energy < 0.0 ? ConicType::elliptic : ConicType::hyperbolic;
+  s.rectilinear = s.h <= kRectilinearSinAngle * s.r * s.v;
+  if (s.rectilinear) return s;
+  // e cos(theta) = p/r - 1 (the conic r = p / (1 + e cos theta)) and e sin(theta) =
+  // h (r.v) / (mu r) (from V_r = (mu/h) e sin theta): the manual's e = sqrt(1 - p/a) and
+  // theta = cos^-1((p/r - 1)/e), without their cancellation near e = 0 and e = 1.
+  s.e_cos = s.p / s.r - 1.0;
+  s.e_sin = s.h * s.rv / (mu * s.r);
+  s.e = norm_of(s.e_cos, s.e_sin);
+  s.circular = s.e < kCircularEccentricity;
+  // The node along u_n = z x h / |z x h| (VII-1).
+  s.u_theta = (s.h_I / s.h).cross(s.u_r);
+  s.sin_inclination_h = norm_of(s.h_I.x(), s.h_I.y());
+  s.equatorial = s.sin_inclination_h < kEquatorialSinInclination * s.h;
+  if (!s.equatorial) s.u_node = Vec3(-s.h_I.y(), s.h_I.x(), 0.0) / s.sin_inclination_h;
+  return s;
+}
+
+// The perigee's direction, the manual's cos(omega) u_n + sin(omega) (u_h x u_n) written from r:
+// (e cos theta u_r - e sin theta u_theta) / e; the node when circular (omega = 0); -u_r when
+// rectilinear (the centre is the perigee).
+Vec3 perigee_direction(const Shape& s) {
+  if (s.rectilinear) return -s.u_r;
+  if (s.circular) return s.u_node;
+  return (s.e_cos * s.u_r - s.e_sin * s.u_theta) / s.e;
+}
+
 }  // namespace
 
+Apsides apsides(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu_m3_s2) {
+  const Shape s = shape_of(r_I_m, v_I_m_s, mu_m3_s2);
+  Apsides a;
+  a.perigee_radius_m = s.p / (1.0 + s.e);
+  a.apogee_radius_m = s.type == ConicType::elliptic ? std::max(2.0 * s.a - a.perigee_radius_m, a.perigee_radius_m) : kInf;
+  a.sin_perigee_latitude = perigee_direction(s).z();
+  return a;
+}
+
 ConicElements conic_elements(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu_m3_s2) {
-  check_inputs(r_I_m, v_I_m_s, mu_m3_s2);
   const double mu = mu_m3_s2;
-  const double r = r_I_m.norm();
-  const double v = v_I_m_s.norm();
-  const double rv = r_I_m.dot(v_I_m_s);  // r V_r
-  const Vec3 u_r = r_I_m / r;
+  const Shape s = shape_of(r_I_m, v_I_m_s, mu);
+  const double r = s.r, rv = s.rv, h = s.h, p = s.p;
+  const Vec3& u_r = s.u_r;
+  const Vec3& u_theta = s.u_theta;
 
   ConicElements c;
   // VII-1: energy, semimajor axis, angular momentum, semilatus rectum.
-  c.energy_m2_s2 = 0.5 * v * v - mu / r;
-  c.semimajor_axis_m = c.energy_m2_s2 != 0.0 ? -mu / (2.0 * c.energy_m2_s2) : kInf;
-  c.h_I_m2_s = r_I_m.cross(v_I_m_s);
-  const double h = c.h_I_m2_s.norm();
+  c.energy_m2_s2 = s.energy;
+  c.semimajor_axis_m = s.a;
+  c.h_I_m2_s = s.h_I;
   c.angular_momentum_m2_s = h;
-  c.semilatus_rectum_m = h * h / mu;
-  const double p = c.semilatus_rectum_m;
+  c.semilatus_rectum_m = p;
+  c.type = s.type;
+  c.rectilinear = s.rectilinear;
+  c.eccentricity = s.e;
+  c.circular = s.circular;
+  c.equatorial = s.equatorial;
 
-  const double normalized_energy = 2.0 * c.energy_m2_s2 * r / mu;  // = -r/a
-  if (std::abs(normalized_energy) < kParabolicEnergy)
-    c.type = ConicType::parabolic;
-  else
-    c.type = normalized_energy < 0.0 ? ConicType::elliptic : ConicType::hyperbolic;
-  c.rectilinear = h <= kRectilinearSinAngle * r * v;
-
-  Vec3 u_theta = Vec3::Zero();  // in the orbit plane, 90 deg ahead of r: u_h x u_r
   if (c.rectilinear) {
-    c.eccentricity = 1.0;
     c.true_anomaly_rad = kPi;
     c.inclination_rad = kNaN;
     c.lan_rad = kNaN;
     c.arg_vehicle_rad = kNaN;
     c.arg_perigee_rad = kNaN;
   } else {
-    // e cos(theta) = p/r - 1 (the conic r = p / (1 + e cos theta)) and e sin(theta) =
-    // h (r.v) / (mu r) (from V_r = (mu/h) e sin theta): the manual's e = sqrt(1 - p/a) and
-    // theta = cos^-1((p/r - 1)/e), without their cancellation near e = 0 and e = 1.
-    const double e_cos = p / r - 1.0;
-    const double e_sin = h * rv / (mu * r);
-    c.eccentricity = norm_of(e_cos, e_sin);
-    c.circular = c.eccentricity < kCircularEccentricity;
-
-    // i = cos^-1(h_z / h); node along u_n = z x h / |z x h| (VII-1), both by atan2.
+    // i = cos^-1(h_z / h) and the node, both by atan2.
     const Vec3 u_h = c.h_I_m2_s / h;
-    u_theta = u_h.cross(u_r);
-    const double n = norm_of(c.h_I_m2_s.x(), c.h_I_m2_s.y());  // |z x h| = h sin i
-    c.inclination_rad = std::atan2(n, c.h_I_m2_s.z());
-    c.equatorial = n < kEquatorialSinInclination * h;
-    Vec3 u_node = Vec3::UnitX();  // equatorial convention: node on the x axis
-    if (!c.equatorial) u_node = Vec3(-c.h_I_m2_s.y(), c.h_I_m2_s.x(), 0.0) / n;
-    c.lan_rad = c.equatorial ? 0.0 : longitude_of(u_node);
+    c.inclination_rad = std::atan2(s.sin_inclination_h, c.h_I_m2_s.z());
+    c.lan_rad = c.equatorial ? 0.0 : longitude_of(s.u_node);
     // rho = cos^-1(u_r . u_n), signed about h.
-    c.arg_vehicle_rad = wrap_two_pi(std::atan2(u_h.dot(u_node.cross(u_r)), u_node.dot(u_r)));
+    c.arg_vehicle_rad = wrap_two_pi(std::atan2(u_h.dot(s.u_node.cross(u_r)), s.u_node.dot(u_r)));
     if (c.circular) {
       c.true_anomaly_rad = c.arg_vehicle_rad;
       c.arg_perigee_rad = 0.0;
     } else {
-      c.true_anomaly_rad = wrap_two_pi(std::atan2(e_sin, e_cos));
+      c.true_anomaly_rad = wrap_two_pi(std::atan2(s.e_sin, s.e_cos));
       // omega = rho - theta (VII-1): the sum stays exact however poorly e fixes the perigee.
       c.arg_perigee_rad = wrap_two_pi(c.arg_vehicle_rad - c.true_anomaly_rad);
     }
   }
 
-  // Perigee direction: the manual's cos(omega) u_n + sin(omega) (u_h x u_n), written from r so that
-  // it is also defined (-u_r) when the plane is not.
-  c.u_perigee_I = std::cos(c.true_anomaly_rad) * u_r - std::sin(c.true_anomaly_rad) * u_theta;
+  c.u_perigee_I = perigee_direction(s);
   c.perigee_latitude_rad = latitude_of(c.u_perigee_I);
   c.perigee_longitude_rad = longitude_of(c.u_perigee_I);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -354,7 +355,10 @@ class Flight {
       return;
     }
     const double t = phase_start_s_ + static_cast<double>(print_count_) * setup_->print_interval_s;
-    next_print_s_ = std::stod(fmt::format("{:.15g}", t));
+    std::array<char, 32> digits{};  // as "%.15g" and strtod, without their heap and locale
+    const std::to_chars_result written =
+        std::to_chars(digits.data(), digits.data() + digits.size(), t, std::chars_format::general, 15);
+    std::from_chars(digits.data(), written.ptr, next_print_s_);
   }
 
   void print_row() {

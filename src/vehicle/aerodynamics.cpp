@@ -71,8 +71,6 @@ std::optional<AerodynamicsModel> make_aerodynamics(const AerodynamicsSettings& s
 
 namespace {
 
-math::CosSin cos_sin(double angle_rad) { return {.cos = std::cos(angle_rad), .sin = std::sin(angle_rad)}; }
-
 AeroCoefficients lift_drag_to_both(double cd, double cl, double cy, math::CosSin alpha) {
   return {cd, cl, cy, cd * alpha.cos - cl * alpha.sin, cd * alpha.sin + cl * alpha.cos};  // Eq. V-14
 }
@@ -84,16 +82,16 @@ AeroCoefficients axial_normal_to_both(double ca, double cn, double cy, math::Cos
 }  // namespace
 
 AeroCoefficients from_lift_drag(double cd, double cl, double cy, double alpha_rad) {
-  return lift_drag_to_both(cd, cl, cy, cos_sin(alpha_rad));
+  return lift_drag_to_both(cd, cl, cy, math::cos_sin(alpha_rad));
 }
 
 AeroCoefficients from_axial_normal(double ca, double cn, double cy, double alpha_rad) {
-  return axial_normal_to_both(ca, cn, cy, cos_sin(alpha_rad));
+  return axial_normal_to_both(ca, cn, cy, math::cos_sin(alpha_rad));
 }
 
 AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values, double dynamic_pressure_Pa,
                               double alpha_rad) {
-  return aerodynamic_forces(model, values, dynamic_pressure_Pa, cos_sin(alpha_rad));
+  return aerodynamic_forces(model, values, dynamic_pressure_Pa, math::cos_sin(alpha_rad));
 }
 
 AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValues& values, double dynamic_pressure_Pa,

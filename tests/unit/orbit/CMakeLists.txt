@@ -9,4 +9,6 @@ openpost_add_unit_tests(orbit
   state_from_orbit_test.cpp
   # the variable dictionary's orbit block
   conic_variables_test.cpp
+  # the apsides alone, as the conic gives them
+  apsides_test.cpp
 )

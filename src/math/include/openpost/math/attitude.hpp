@@ -1,6 +1,8 @@
 #pragma once
 // The attitude angle sets of manual Section III ("Attitude Angles"), radians inside.
 
+#include <cmath>
+
 namespace openpost::math {
 
 // A coordinate axis of a frame, for elementary rotations.
@@ -11,6 +13,13 @@ struct CosSin {
   double cos = 1.0;
   double sin = 0.0;
 };
+
+// The cosine and sine of an angle; exactly (1, 0) at zero without evaluating them, as the
+// commonest steering angles (a roll, sideslip, bank or angle of attack held at zero) are.
+[[nodiscard]] inline CosSin cos_sin(double angle_rad) {
+  if (angle_rad == 0.0) return {};
+  return {.cos = std::cos(angle_rad), .sin = std::sin(angle_rad)};
+}
 
 // Inertial Euler angles, measured from the launch (L) frame: roll first, yaw second, pitch third
 // (fig. III-5). All zero puts the body axes on the launch axes (x_B along the launch vertical).

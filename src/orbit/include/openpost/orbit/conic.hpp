@@ -82,4 +82,13 @@ struct ConicElements {
 // defines no conic.
 [[nodiscard]] ConicElements conic_elements(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu_m3_s2);
 
+// The apsides alone, as conic_elements gives them (the same conventions), without the angles:
+// what a step that watches ALTA or ALTP needs.
+struct Apsides {
+  double perigee_radius_m = 0.0;
+  double apogee_radius_m = 0.0;       // +inf unless elliptic
+  double sin_perigee_latitude = 0.0;  // of u_perigee_I: the oblate surface's radius below the perigee
+};
+[[nodiscard]] Apsides apsides(const Vec3& r_I_m, const Vec3& v_I_m_s, double mu_m3_s2);
+
 }  // namespace openpost::orbit
