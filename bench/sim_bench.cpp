@@ -8,6 +8,7 @@
 //   BM_*Run         fly(deck) from the parsed deck: set-up, steps, events; no output
 //   BM_AscentToOrbitRun  the ascent example without its 600 s coast (event 6, orbit insertion at
 //                   744 s, made the final event): the powered flight the target speaks of
+//   BM_Ascent600sRun  its first 600 s (event 6 at TIME = 600 s, the final event)
 
 #include <benchmark/benchmark.h>
 
@@ -99,6 +100,17 @@ std::string ascent_to_orbit_text() {
   return text;
 }
 
+// Its first 600 s (stage 2 cut off by a TIME event at 600 s, the final event): the issue's
+// "three-stage ascent of about 600 s".
+std::string ascent_600s_text() {
+  std::string text = ascent_to_orbit_text();
+  const std::string cutoff = "CRITR = 'ALTP', VALUE = 185000.0";
+  const std::size_t at = text.find(cutoff);
+  if (at == std::string::npos) return {};
+  text.replace(at, cutoff.size(), "CRITR = 'TIME', VALUE = 600.0");
+  return text;
+}
+
 void run(benchmark::State& state, const input::Deck& deck) {
   std::size_t steps = 0;
   double end_s = 0.0;
@@ -119,11 +131,13 @@ void BM_Case6Run(benchmark::State& state) { run(state, read(kCase6Deck, "case6.d
 void BM_AscentDerivative(benchmark::State& state) { derivative(state, read(ascent_text(), "delta3_ascent.deck"), 150.0); }
 void BM_AscentRun(benchmark::State& state) { run(state, read(ascent_text(), "delta3_ascent.deck")); }
 void BM_AscentToOrbitRun(benchmark::State& state) { run(state, read(ascent_to_orbit_text(), "delta3_ascent.deck")); }
+void BM_Ascent600sRun(benchmark::State& state) { run(state, read(ascent_600s_text(), "delta3_ascent.deck")); }
 
 BENCHMARK(BM_Case6Derivative);
 BENCHMARK(BM_Case6Run)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AscentDerivative);
 BENCHMARK(BM_AscentRun)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AscentToOrbitRun)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ascent600sRun)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
