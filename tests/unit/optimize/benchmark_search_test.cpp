@@ -1,5 +1,5 @@
 // The benchmark problems of ../shared/refdata/benchmarks/ (README there) flown as POST would fly
-// them, by examples/ decks with parameterized steering optimized by PGA.
+// them, by examples/ decks with parameterized steering, each searched by the method its deck names.
 //
 // Delta III to GTO (README section 1; examples/delta3_gto_search.deck): the largest final mass
 // on the transfer orbit a = 24 361.14 km, e = 0.7308, i = 28.5 deg, node 269.8 deg, perigee
