@@ -17,11 +17,6 @@ namespace {
 
 constexpr double kLongestStep = 10.0;
 
-// The violation of constraint j at weighted value g (scaling.hpp's constraint error, per constraint).
-double violation(const Scaling& scaling, std::size_t j, double g) {
-  return scaling.spec().constraints[j].kind == ConstraintKind::equal ? g : std::min(g, 0.0);
-}
-
 class PenaltySearch {
  public:
   PenaltySearch(const Model& model, const ProblemSpec& spec, const SearchSettings& settings, PenaltyDirection kind)
@@ -29,15 +24,9 @@ class PenaltySearch {
 
   SearchResult run() {
     const Scaling& scaling = problem_.scaling();
-    std::vector<double> start = problem_.start();
-    for (std::size_t i = 0; i < start.size(); ++i)
-      start[i] = std::clamp(start[i], scaling.scaled_lower(i), scaling.scaled_upper(i));
-    WeightedPoint point = problem_.evaluate(start);
-    if (!point.ok()) {
-      SearchResult r = result_at(problem_, point, false, fmt::format("the starting point failed: {}", *point.raw.failure), 0);
-      r.u = scaling.physical_variables(start);
-      return r;
-    }
+    StartPoint start = evaluate_start(problem_);
+    if (start.failed) return std::move(*start.failed);
+    WeightedPoint point = std::move(start.point);
     report(iteration_report(problem_, 0, point, point));
     const PointFunction p2 = [&](const WeightedPoint& p) -> std::optional<double> { return penalized(p); };
     const auto n = static_cast<Eigen::Index>(problem_.variable_count());
@@ -53,7 +42,7 @@ class PenaltySearch {
       // grad P2 = grad P + 2 W sum_j e_j grad g_j.
       Eigen::VectorXd gradient = s.cost_gradient;
       for (std::size_t j = 0; j < point.constraints.size(); ++j)
-        gradient += 2.0 * settings_.penalty_weight * violation(scaling, j, point.constraints[j]) *
+        gradient += 2.0 * settings_.penalty_weight * scaling.violation(j, point.constraints[j]) *
                     s.jacobian.row(static_cast<Eigen::Index>(j)).transpose();
       // Variables on a bound that steepest descent would cross are held there.
       std::vector<bool> free(problem_.variable_count(), true);
@@ -113,7 +102,7 @@ class PenaltySearch {
   [[nodiscard]] double penalized(const WeightedPoint& p) const {
     double sum = 0.0;
     for (std::size_t j = 0; j < p.constraints.size(); ++j) {
-      const double e = violation(problem_.scaling(), j, p.constraints[j]);
+      const double e = problem_.scaling().violation(j, p.constraints[j]);
       sum += e * e;
     }
     return p.cost + settings_.penalty_weight * sum;  // Eq. VIII-50

@@ -78,15 +78,9 @@ class ProjectedGradient {
 
   SearchResult run() {
     const Scaling& scaling = problem_.scaling();
-    std::vector<double> start = problem_.start();
-    for (std::size_t i = 0; i < start.size(); ++i)
-      start[i] = std::clamp(start[i], scaling.scaled_lower(i), scaling.scaled_upper(i));
-    WeightedPoint point = problem_.evaluate(start);
-    if (!point.ok()) {
-      SearchResult r = result_at(problem_, point, false, fmt::format("the starting point failed: {}", *point.raw.failure), 0);
-      r.u = scaling.physical_variables(start);
-      return r;
-    }
+    StartPoint start = evaluate_start(problem_);
+    if (start.failed) return std::move(*start.failed);
+    WeightedPoint point = std::move(start.point);
     report(iteration_report(problem_, 0, point, point), active_constraints(scaling, point.constraints).size());
 
     bool first = true;

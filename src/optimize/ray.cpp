@@ -1,5 +1,7 @@
 #include "ray.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <utility>
 
@@ -44,6 +46,17 @@ bool all_met(const Scaling& scaling, std::span<const double> constraints) {
   for (std::size_t j = 0; j < constraints.size(); ++j)
     if (!scaling.met(j, constraints[j])) return false;
   return true;
+}
+
+StartPoint evaluate_start(const WeightedProblem& problem) {
+  const Scaling& scaling = problem.scaling();
+  std::vector<double> start = problem.start();
+  for (std::size_t i = 0; i < start.size(); ++i)
+    start[i] = std::clamp(start[i], scaling.scaled_lower(i), scaling.scaled_upper(i));
+  StartPoint s{.point = problem.evaluate(start), .failed = std::nullopt};
+  if (!s.point.ok())
+    s.failed = result_at(problem, s.point, false, fmt::format("the starting point failed: {}", *s.point.raw.failure), 0);
+  return s;
 }
 
 SearchResult result_at(const WeightedProblem& problem, const WeightedPoint& point, bool converged, std::string reason,

@@ -36,6 +36,14 @@ struct RayStep {
 // Whether every constraint is met at the weighted constraints g.
 [[nodiscard]] bool all_met(const Scaling& scaling, std::span<const double> constraints);
 
+// A search's first point: the scaled start held within the bounds, evaluated; or, when that
+// evaluation fails, the result that ends the search and says why.
+struct StartPoint {
+  WeightedPoint point;
+  std::optional<SearchResult> failed;
+};
+[[nodiscard]] StartPoint evaluate_start(const WeightedProblem& problem);
+
 // The search's result at an evaluated point.
 [[nodiscard]] SearchResult result_at(const WeightedProblem& problem, const WeightedPoint& point, bool converged,
                                      std::string reason, std::size_t iterations);

@@ -67,12 +67,15 @@ bool Scaling::met(std::size_t j, double scaled) const {
   return spec_.constraints[j].kind == ConstraintKind::equal ? std::abs(scaled) <= 1.0 : scaled >= -1.0;
 }
 
+double Scaling::violation(std::size_t j, double scaled) const {
+  return spec_.constraints[j].kind == ConstraintKind::equal ? scaled : std::min(scaled, 0.0);
+}
+
 double Scaling::constraint_error(std::span<const double> scaled) const {
   double sum = 0.0;
   for (std::size_t j = 0; j < scaled.size(); ++j) {
-    const double violation =
-        spec_.constraints[j].kind == ConstraintKind::equal ? scaled[j] : std::min(scaled[j], 0.0);
-    sum += violation * violation;
+    const double v = violation(j, scaled[j]);
+    sum += v * v;
   }
   return std::sqrt(sum);
 }

@@ -36,6 +36,9 @@ class Scaling {
   [[nodiscard]] double scaled_cost(double cost) const;
   [[nodiscard]] double scaled_constraint(std::size_t j, double value) const;
   [[nodiscard]] bool met(std::size_t j, double scaled) const;
+  // Constraint j's violation at its weighted value g: g for an equality, min(g, 0) for an
+  // inequality, in tolerances.
+  [[nodiscard]] double violation(std::size_t j, double scaled) const;
   // The weighted constraint error: the root sum of squares of the violations (g_j for an
   // equality, min(g_j, 0) for an inequality), in tolerances.
   [[nodiscard]] double constraint_error(std::span<const double> scaled) const;
