@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -31,21 +32,6 @@ const WeightedPoint& solution_of(const Evaluation& at) {
   const auto* memo = dynamic_cast<const SolutionMemo*>(at.memo.get());
   if (!memo) throw std::logic_error("a decomposed master evaluation without its subproblem solution");
   return memo->point();
-}
-
-Eigen::MatrixXd submatrix(const Eigen::MatrixXd& m, std::span<const std::size_t> rows, std::span<const std::size_t> cols) {
-  Eigen::MatrixXd s(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(cols.size()));
-  for (std::size_t i = 0; i < rows.size(); ++i)
-    for (std::size_t j = 0; j < cols.size(); ++j)
-      s(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) =
-          m(static_cast<Eigen::Index>(rows[i]), static_cast<Eigen::Index>(cols[j]));
-  return s;
-}
-
-Eigen::RowVectorXd elements(const Eigen::VectorXd& v, std::span<const std::size_t> indices) {
-  Eigen::RowVectorXd s(static_cast<Eigen::Index>(indices.size()));
-  for (std::size_t i = 0; i < indices.size(); ++i) s(static_cast<Eigen::Index>(i)) = v(static_cast<Eigen::Index>(indices[i]));
-  return s;
 }
 
 }  // namespace
@@ -127,16 +113,19 @@ std::vector<double> DecomposedModel::weighted_targets(std::span<const double> ma
   return targets;
 }
 
+Eigen::VectorXd DecomposedModel::segment_error(const Segment& segment, std::span<const double> targets,
+                                               const WeightedPoint& point) {
+  Eigen::VectorXd e(static_cast<Eigen::Index>(segment.constraints.size()));
+  for (std::size_t i = 0; i < segment.constraints.size(); ++i) {
+    const std::size_t j = segment.constraints[i];
+    e(static_cast<Eigen::Index>(i)) = point.constraints[j] - targets[j];
+  }
+  return e;
+}
+
 std::optional<std::string> DecomposedModel::solve_segment(const Segment& segment, std::span<const double> targets,
                                                           WeightedPoint& point) const {
-  const auto error_at = [&](const WeightedPoint& p) {  // g - t, in tolerances
-    Eigen::VectorXd e(static_cast<Eigen::Index>(segment.constraints.size()));
-    for (std::size_t i = 0; i < segment.constraints.size(); ++i) {
-      const std::size_t j = segment.constraints[i];
-      e(static_cast<Eigen::Index>(i)) = p.constraints[j] - targets[j];
-    }
-    return e;
-  };
+  const auto error_at = [&](const WeightedPoint& p) { return segment_error(segment, targets, p); };
   std::optional<Eigen::MatrixXd>& jacobian = jacobians_[static_cast<std::size_t>(&segment - segments_.data())];
   for (std::size_t iteration = 0;; ++iteration) {
     const Eigen::VectorXd error = error_at(point);
@@ -148,7 +137,7 @@ std::optional<std::string> DecomposedModel::solve_segment(const Segment& segment
     if (fresh) {
       const Sensitivities s = full_.differenced(point, DifferenceScheme::forward, threads_, segment.controls);
       if (s.failure) return fmt::format("segment {}: {}", segment.number, *s.failure);
-      jacobian = submatrix(s.jacobian, segment.constraints, segment.controls);
+      jacobian = s.jacobian(segment.constraints, segment.controls);
     }
     const Eigen::FullPivLU<Eigen::MatrixXd> lu(*jacobian);
     if (!lu.isInvertible()) {
@@ -196,10 +185,9 @@ Evaluation DecomposedModel::evaluate(std::span<const double> master) const {
   std::optional<std::string> failure;
   if (!point.ok()) failure = *point.raw.failure;
   const auto all_held = [&] {
-    for (const Segment& s : segments_)
-      for (std::size_t j : s.constraints)
-        if (std::abs(point.constraints[j] - targets[j]) > 1.0) return false;
-    return true;
+    return std::ranges::all_of(segments_, [&](const Segment& segment) {
+      return segment_error(segment, targets, point).cwiseAbs().maxCoeff() <= 1.0;
+    });
   };
   bool solved = false;
   for (std::size_t sweep = 0; sweep < kSweeps && !failure && !solved; ++sweep) {
@@ -231,9 +219,7 @@ std::optional<ModelDerivatives> DecomposedModel::derivatives([[maybe_unused]] st
   const WeightedPoint& solution = solution_of(at);
   const std::scoped_lock lock(state_mutex_);
   const std::size_t evaluations_before = full_.evaluations(), work_before = full_.work();
-  std::vector<std::size_t> all(full_.variable_count());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  const Sensitivities s = full_.differenced(solution, scheme, threads, all);
+  const Sensitivities s = full_.differenced(solution, scheme, threads);
   const auto result = [&](std::string failure, Eigen::VectorXd cost, Eigen::MatrixXd jacobian) {
     return std::optional<ModelDerivatives>(std::in_place, std::move(cost), std::move(jacobian), std::move(failure),
                                            full_.evaluations() - evaluations_before, full_.work() - work_before);
@@ -246,7 +232,7 @@ std::optional<ModelDerivatives> DecomposedModel::derivatives([[maybe_unused]] st
     g.insert(g.end(), segment.constraints.begin(), segment.constraints.end());
   }
   const auto nz = static_cast<Eigen::Index>(z_.size()), nr = static_cast<Eigen::Index>(r_.size());
-  const Eigen::MatrixXd a = submatrix(s.jacobian, g, y);  // Eq. A-4's A
+  const Eigen::MatrixXd a = s.jacobian(g, y);  // Eq. A-4's A
   const Eigen::FullPivLU<Eigen::MatrixXd> lu(a);
   if (!lu.isInvertible())
     return result("the segments' controls do not move their constraints independently (singular Jacobian)", {}, {});
@@ -256,17 +242,17 @@ std::optional<ModelDerivatives> DecomposedModel::derivatives([[maybe_unused]] st
       if (g[i] == r_[k]) e(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(k)) = 1.0;
   // dy/d(z, r), weighted: Eqs..
   Eigen::MatrixXd dy(static_cast<Eigen::Index>(y.size()), nz + nr);
-  dy.leftCols(nz) = -lu.solve(submatrix(s.jacobian, g, z_));
+  dy.leftCols(nz) = -lu.solve(Eigen::MatrixXd(s.jacobian(g, z_)));
   dy.rightCols(nr) = lu.solve(e);
 
   // The chain rule (Eqs. ), weighted: direct partials in z (none in r) and through y.
   Eigen::RowVectorXd cost(nz + nr);
-  cost << elements(s.cost_gradient, z_), Eigen::RowVectorXd::Zero(nr);
-  cost += elements(s.cost_gradient, y) * dy;
+  cost << s.cost_gradient(z_).transpose(), Eigen::RowVectorXd::Zero(nr);
+  cost += s.cost_gradient(y).transpose() * dy;
   Eigen::MatrixXd constraints(static_cast<Eigen::Index>(master_constraints_.size()), nz + nr);
-  constraints << submatrix(s.jacobian, master_constraints_, z_),
+  constraints << s.jacobian(master_constraints_, z_),
       Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(master_constraints_.size()), nr);
-  constraints += submatrix(s.jacobian, master_constraints_, y) * dy;
+  constraints += s.jacobian(master_constraints_, y) * dy;
 
   // Back to the master problem's raw units: d(weighted)/d(master variable), and the outputs' weights.
   const Scaling& scaling = full_.scaling();

@@ -52,9 +52,7 @@ Sensitivities WeightedProblem::sensitivities(const WeightedPoint& at, Difference
     work_ += own->work;
     return weighed(*own);
   }
-  std::vector<std::size_t> all(variable_count());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  return differenced(at, scheme, threads, all);
+  return differenced(at, scheme, threads);
 }
 
 Sensitivities WeightedProblem::weighed(const ModelDerivatives& raw) const {
@@ -79,8 +77,11 @@ Sensitivities WeightedProblem::weighed(const ModelDerivatives& raw) const {
 }
 
 Sensitivities WeightedProblem::differenced(const WeightedPoint& at, DifferenceScheme scheme, std::size_t threads,
-                                           std::span<const std::size_t> variables) const {
+                                           std::span<const std::size_t> only) const {
   const std::size_t n = variable_count(), m = constraint_count();
+  std::vector<std::size_t> variables(only.begin(), only.end());
+  if (variables.empty())
+    for (std::size_t i = 0; i < n; ++i) variables.push_back(i);
   const bool central = scheme == DifferenceScheme::central;
   // Trial k: variable variables[k / sides], plus (k even or forward) or minus (k odd, central).
   const std::size_t sides = central ? 2 : 1;

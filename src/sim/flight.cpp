@@ -453,7 +453,7 @@ void Flight::keep_checkpoint(const std::vector<std::size_t>& indices) {
 FlightCheckpoint::FlightCheckpoint(std::shared_ptr<const detail::FlightSnapshot> snapshot)
     : snapshot_(std::move(snapshot)) {}
 double FlightCheckpoint::time_s() const { return snapshot_->time_s(); }
-std::vector<double> FlightCheckpoint::event_numbers() const { return snapshot_->numbers(); }
+const std::vector<double>& FlightCheckpoint::event_numbers() const { return snapshot_->numbers(); }
 std::size_t FlightCheckpoint::steps() const { return snapshot_->steps(); }
 
 FlightResult fly(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options) {
@@ -480,7 +480,7 @@ const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoin
     at = primary->event_number;
   }
   for (const FlightCheckpoint& c : checkpoints) {
-    const std::vector<double> numbers = c.event_numbers();
+    const std::vector<double>& numbers = c.event_numbers();
     if (std::find(numbers.begin(), numbers.end(), at) != numbers.end()) return &c;
   }
   return nullptr;

@@ -72,6 +72,9 @@ class DecomposedModel final : public Model {
   // The weighted targets of the full constraints at a master point: 0 for a fixed target,
   // (r - DEPVAL) / tolerance for one that varies.
   [[nodiscard]] std::vector<double> weighted_targets(std::span<const double> master) const;
+  // A segment's constraint errors g - t at a point, in tolerances: solved when all are within 1.
+  [[nodiscard]] static Eigen::VectorXd segment_error(const Segment& segment, std::span<const double> targets,
+                                                     const WeightedPoint& point);
   // Solves one subproblem from `point` (replaced by the solution); the failure, if any.
   [[nodiscard]] std::optional<std::string> solve_segment(const Segment& segment, std::span<const double> targets,
                                                          WeightedPoint& point) const;

@@ -50,9 +50,10 @@ class WeightedProblem {
   // A model with its own derivatives (Model::derivatives) gives them instead, weighted here.
   [[nodiscard]] Sensitivities sensitivities(const WeightedPoint& at, DifferenceScheme scheme,
                                             std::size_t threads = 1) const;
-  // By differences only, and only the columns of `variables` (the others are zero).
+  // By differences only, and only the columns of the variables in `only` (the others are zero;
+  // none given: every variable's).
   [[nodiscard]] Sensitivities differenced(const WeightedPoint& at, DifferenceScheme scheme, std::size_t threads,
-                                          std::span<const std::size_t> variables) const;
+                                          std::span<const std::size_t> only = {}) const;
 
   // Model evaluations so far (nominal and perturbed), and their work (Evaluation::work).
   [[nodiscard]] std::size_t evaluations() const { return evaluations_.load(); }

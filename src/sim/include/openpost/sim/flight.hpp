@@ -83,7 +83,7 @@ class FlightCheckpoint {
  public:
   explicit FlightCheckpoint(std::shared_ptr<const detail::FlightSnapshot> snapshot);
   [[nodiscard]] double time_s() const;
-  [[nodiscard]] std::vector<double> event_numbers() const;  // the events about to occur
+  [[nodiscard]] const std::vector<double>& event_numbers() const;  // the events about to occur
   [[nodiscard]] std::size_t steps() const;  // integration steps flown to here, event location's included
   [[nodiscard]] const detail::FlightSnapshot& snapshot() const { return *snapshot_; }
 
