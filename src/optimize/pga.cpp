@@ -166,12 +166,12 @@ class ProjectedGradient {
     // ends, so that H learns the curvature of the constraints the step follows as well as the
     // cost's (with linear constraints it is the cost's gradient change of VIII-48).
     const Eigen::VectorXd w = as_vector(at.w);
-    const Eigen::VectorXd mu = geometry.multipliers(s.cost_gradient);
+    const Eigen::VectorXd multipliers = geometry.multipliers(s.cost_gradient);
     if (last_start_ && last_start_->set == set)
-      deflection_.update(
-          geometry.projected(w - last_start_->w),
-          geometry.projected(lagrangian_gradient(s.cost_gradient, s.jacobian, set.constraints, mu) -
-                             lagrangian_gradient(last_start_->cost_gradient, last_start_->jacobian, set.constraints, mu)));
+      deflection_.update(geometry.projected(w - last_start_->w),
+                         geometry.projected(lagrangian_gradient(s.cost_gradient, s.jacobian, set.constraints, multipliers) -
+                                            lagrangian_gradient(last_start_->cost_gradient, last_start_->jacobian,
+                                                                set.constraints, multipliers)));
     else
       deflection_.reset();
     last_start_ = OptimizationStart{set, w, s.cost_gradient, s.jacobian};
@@ -185,7 +185,6 @@ class ProjectedGradient {
 
     // The estimated net cost (VIII-54): the cost change less the linearized cost of the
     // minimum-norm correction back to the active constraints; its value and slope at 0 (VIII-55, VIII-56).
-    const Eigen::VectorXd multipliers = geometry.multipliers(s.cost_gradient);
     const std::vector<std::size_t> active = set.constraints;
     // From a point that does not meet the constraints, a trial that breaks them far more than the
     // start did is refused like a failed trajectory (the step is cut): h_o's linearized
