@@ -32,10 +32,11 @@ Mat3 velocity_frame_C_AG(const Vec3& v_G) {
   // overflow is possible at flight speeds.
   const double horizontal = std::sqrt(v_G.x() * v_G.x() + v_G.y() * v_G.y());
   const double speed = std::sqrt(horizontal * horizontal + v_G.z() * v_G.z());
-  const double cos_az = horizontal > 0.0 ? v_G.x() / horizontal : 1.0;
-  const double sin_az = horizontal > 0.0 ? v_G.y() / horizontal : 0.0;
-  const double cos_gamma = speed > 0.0 ? horizontal / speed : 1.0;
-  const double sin_gamma = speed > 0.0 ? -v_G.z() / speed : 0.0;
+  const double per_horizontal = 1.0 / horizontal, per_speed = 1.0 / speed;
+  const double cos_az = horizontal > 0.0 ? v_G.x() * per_horizontal : 1.0;
+  const double sin_az = horizontal > 0.0 ? v_G.y() * per_horizontal : 0.0;
+  const double cos_gamma = speed > 0.0 ? horizontal * per_speed : 1.0;
+  const double sin_gamma = speed > 0.0 ? -v_G.z() * per_speed : 0.0;
   Mat3 C;
   C << cos_gamma * cos_az, cos_gamma * sin_az, -sin_gamma,
        -sin_az, cos_az, 0.0,
@@ -51,7 +52,7 @@ Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, 
   if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
     std::array<double, 3> angles = guidance::commanded_angles(*angular, values);
     for (std::size_t k = 0; k < 3; ++k) angles[k] = solved[k].value_or(angles[k]);
-    a.C_BI = guidance::attitude_C_BI(angular->set, angles, frames);
+    a.C_BI = guidance::attitude_C_BI(*angular, angles, frames);
     const Triple& ids = angular->set == guidance::AngleSet::aerodynamic  ? kAerodynamicAngles
                         : angular->set == guidance::AngleSet::inertial_euler ? kInertialEuler
                                                                             : kRelativeEuler;
@@ -69,7 +70,10 @@ Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, 
   } else {
     const Vec3 wind_B = a.C_BI * (C_GI.transpose() * frames.C_AG.row(0).transpose());
     const double n = std::sqrt(wind_B.x() * wind_B.x() + wind_B.z() * wind_B.z());
-    if (n > 0.0) a.attack = {.cos = wind_B.x() / n, .sin = wind_B.z() / n};
+    if (n > 0.0) {
+      const double per_n = 1.0 / n;
+      a.attack = {.cos = wind_B.x() * per_n, .sin = wind_B.z() * per_n};
+    }
   }
   evaluate_unsteered_attitude(model, a.C_BI, C_GI, frames.C_AG,
                               AttitudeOutputs{.aerodynamic = model.derivative_needs_aerodynamic_angles,

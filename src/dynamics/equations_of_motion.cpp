@@ -28,21 +28,22 @@ void velocity_losses(const FlightModel& model, const vehicle::PropulsionOutput& 
                      const Vec3& g_I, const Mat3& C_BI, std::span<const double> x, std::span<double> dxdt,
                      VariableValues& values) {
   const double mass_kg = x[kMassIndex];
-  const Vec3 velocity_I = model.velocity_loss_frame == VelocityLossFrame::inertial ? components(values, kVelocity)
-                                                                                   : components(values, kAirVelocity);
-  const double speed = velocity_I.norm();
+  const bool inertial = model.velocity_loss_frame == VelocityLossFrame::inertial;
+  const Vec3 velocity_I = inertial ? components(values, kVelocity) : components(values, kAirVelocity);
+  const double speed = inertial ? values[kInertialSpeed] : values[kAirspeed];  // |velocity_I|, already known
   Vec3 u_I = Vec3::Zero();
   if (speed > 0.0)
-    u_I = velocity_I / speed;
+    u_I = velocity_I * (1.0 / speed);
   else if (thrust.thrust_N > 0.0)
     u_I = C_BI.transpose() * thrust.force_B_N.normalized();
   const Vec3 u_B = C_BI * u_I;
   const std::size_t k = kVelocityLossIndex;
   if (mass_kg > 0.0) {
-    dxdt[k] = thrust.vacuum_thrust_N / mass_kg;                                 // ideal velocity
-    dxdt[k + 1] = (thrust.thrust_N - thrust.force_B_N.dot(u_B)) / mass_kg;      // thrust-vector loss
-    dxdt[k + 2] = -aero_force_B_N.dot(u_B) / mass_kg;                           // aerodynamic loss
-    dxdt[k + 4] = thrust.pressure_thrust_loss_N / mass_kg;                      // back-pressure loss
+    const double per_kg = 1.0 / mass_kg;
+    dxdt[k] = thrust.vacuum_thrust_N * per_kg;                              // ideal velocity
+    dxdt[k + 1] = (thrust.thrust_N - thrust.force_B_N.dot(u_B)) * per_kg;   // thrust-vector loss
+    dxdt[k + 2] = -aero_force_B_N.dot(u_B) * per_kg;                        // aerodynamic loss
+    dxdt[k + 4] = thrust.pressure_thrust_loss_N * per_kg;                   // back-pressure loss
   }
   dxdt[k + 3] = -g_I.dot(u_I);  // gravity loss
   for (std::size_t i = 0; i < kVelocityLosses.size(); ++i) values[kVelocityLosses[i]] = x[k + i];
@@ -71,11 +72,11 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   set_components(values, kPosition, r_I);
   const double radius = r_I.norm();
   const double equatorial_distance = std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y());  // not std::hypot: slower
-  const planet::GeodeticNormal normal = planet::geodetic_normal(model.spheroid, equatorial_distance, r_I.z());
+  const double altitude_m = planet::geodetic_height_m(model.spheroid, equatorial_distance, r_I.z());
   values[kRadius] = radius;
   values[kSurfaceRadius] = model.spheroid.surface_radius_from_sin_lat_m(r_I.z() / radius);
-  values[kAltitude] = normal.height_m;
-  const Mat3 C_GI = math::make_C_GI(r_I);
+  values[kAltitude] = altitude_m;
+  const Mat3 C_GI = math::make_C_GI(r_I, equatorial_distance, radius);
 
   // Inertial, planet-relative and atmosphere-relative velocities (Eqs. IV-16 to IV-18, VII-7).
   set_components(values, kVelocity, v_I);
@@ -96,7 +97,7 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   if (model.derivative_auxiliary.any()) evaluate_auxiliary(model, x, values, model.derivative_auxiliary);
 
   // Atmosphere at the oblate altitude and air data.
-  const atmosphere::AtmosphereState air = model.atmosphere->evaluate(normal.height_m);
+  const atmosphere::AtmosphereState air = model.atmosphere->evaluate(altitude_m);
   values[kPressure] = air.pressure_Pa;
   values[kDensity] = air.density_kg_m3;
   values[kTemperature] = air.temperature_K;

@@ -58,12 +58,13 @@ Forces forces_at(const FlightModel& model, std::span<const double> x, const Forc
   values[kVacuumThrust] = thrust.vacuum_thrust_N;
   set_components(values, kThrustForceB, thrust.force_B_N);
   values[kWeightRate] = -thrust.weight_flow_N_s;
-  values[kDeliveredIsp] = thrust.weight_flow_N_s > 0.0 ? thrust.thrust_N / thrust.weight_flow_N_s : kNaN;
-  values[kVacuumIsp] = thrust.weight_flow_N_s > 0.0 ? thrust.vacuum_thrust_N / thrust.weight_flow_N_s : kNaN;
+  const double per_flow = thrust.weight_flow_N_s > 0.0 ? 1.0 / thrust.weight_flow_N_s : kNaN;
+  values[kDeliveredIsp] = thrust.thrust_N * per_flow;
+  values[kVacuumIsp] = thrust.vacuum_thrust_N * per_flow;
 
   // The sensed acceleration, Eq. V-22. A massless vehicle (no WGTSG) can only coast: the flight
   // refuses one with aerodynamics or engines.
-  const Vec3 sensed_B = c.mass_kg > 0.0 ? Vec3((f.aero.force_B_N + thrust.force_B_N) / c.mass_kg) : Vec3::Zero();
+  const Vec3 sensed_B = c.mass_kg > 0.0 ? Vec3((f.aero.force_B_N + thrust.force_B_N) * (1.0 / c.mass_kg)) : Vec3::Zero();
   f.sensed_I = f.C_BI.transpose() * sensed_B;  // Eq. VII-7: [IB]^-1 (A_TB + A_AB)
   set_components(values, kSensedB, sensed_B);
   set_components(values, kSensed, f.sensed_I);

@@ -1,5 +1,8 @@
 #include "openpost/guidance/steering.hpp"
 
+#include <bit>
+#include <cstdint>
+
 #include "openpost/math/frames.hpp"
 
 namespace openpost::guidance {
@@ -9,22 +12,49 @@ std::array<double, 3> commanded_angles(const AngularSteering& steering, const Va
           commanded_angle(steering.channels[2], values)};
 }
 
-Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames) {
+namespace {
+
+Mat3 attitude_C_BI(AngleSet set, const std::array<math::CosSin, 3>& cs, const ReferenceFrames& frames) {
   switch (set) {
-    case AngleSet::aerodynamic:
-      return math::make_C_BA(math::AerodynamicAngles{.bank_rad = angles[2], .sideslip_rad = angles[1],
-                                                     .attack_rad = angles[0]}) *
-             frames.C_AG * frames.C_GI;
-    case AngleSet::inertial_euler:
-      return math::make_C_BL(math::InertialEulerAngles{.roll_rad = angles[0], .yaw_rad = angles[1],
-                                                       .pitch_rad = angles[2]}) *
-             frames.C_LI;
-    case AngleSet::relative_euler:
-      return math::make_C_BG(math::RelativeEulerAngles{.yaw_rad = angles[0], .pitch_rad = angles[1],
-                                                       .roll_rad = angles[2]}) *
-             frames.C_GI;
+    case AngleSet::aerodynamic:  // channels alpha, beta, bank
+      return math::make_C_BA(cs[2], cs[1], cs[0]) * frames.C_AG * frames.C_GI;
+    case AngleSet::inertial_euler:  // roll, yaw, pitch
+      return math::make_C_BL(cs[0], cs[1], cs[2]) * frames.C_LI;
+    case AngleSet::relative_euler:  // yaw, pitch, roll
+      return math::make_C_BG(cs[0], cs[1], cs[2]) * frames.C_GI;
   }
   return Mat3::Identity();
+}
+
+bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
+
+}  // namespace
+
+Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames) {
+  return attitude_C_BI(set, {math::cos_sin(angles[0]), math::cos_sin(angles[1]), math::cos_sin(angles[2])}, frames);
+}
+
+Mat3 attitude_C_BI(const AngularSteering& steering, const std::array<double, 3>& angles,
+                   const ReferenceFrames& frames) {
+  std::array<math::CosSin, 3> cs;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::optional<KnownAngle>& known = steering.constant_angles[k];
+    cs[k] = known && same_bits(known->rad, angles[k]) ? known->cs : math::cos_sin(angles[k]);
+  }
+  return attitude_C_BI(steering.set, cs, frames);
+}
+
+void remember_constant_angles(AngularSteering& steering) {
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto* polynomial = std::get_if<PolynomialLaw>(&steering.channels[k]);
+    const bool constant = polynomial && polynomial->coefficients[1] == 0.0 && polynomial->coefficients[2] == 0.0 &&
+                          polynomial->coefficients[3] == 0.0;
+    steering.constant_angles[k] = std::nullopt;
+    if (constant) {
+      const double rad = polynomial->coefficients[0];
+      steering.constant_angles[k] = KnownAngle{.rad = rad, .cs = math::cos_sin(rad)};
+    }
+  }
 }
 
 namespace {

@@ -26,6 +26,17 @@ std::optional<Scalar> default_of(const InputSpec& spec) {
   return to_si(x, spec.dimension, UnitSystem::metric);
 }
 
+// Every input's default (one element), parsed once.
+const std::optional<Scalar>& default_of(InputId id) {
+  static const std::vector<std::optional<Scalar>> defaults = [] {
+    std::vector<std::optional<Scalar>> all;
+    all.reserve(all_inputs().size());
+    for (const InputSpec& spec : all_inputs()) all.push_back(default_of(spec));
+    return all;
+  }();
+  return defaults[static_cast<std::size_t>(id)];
+}
+
 }  // namespace
 
 std::size_t InputValue::set_count() const {
@@ -34,10 +45,7 @@ std::size_t InputValue::set_count() const {
 
 InputSet::InputSet() : values_(all_inputs().size()), set_here_(all_inputs().size(), false) {}
 
-const InputValue* InputSet::find(InputId id) const {
-  const auto& v = values_[index(id)];
-  return v ? &*v : nullptr;
-}
+const InputValue* InputSet::find(InputId id) const { return values_[index(id)].get(); }
 
 std::size_t InputSet::element_count(InputId id) const {
   const InputValue* v = find(id);
@@ -55,7 +63,7 @@ std::optional<T> InputSet::typed(InputId id, std::size_t element) const {
   if (const Scalar* s = this->element(id, element))
     if (const auto* x = std::get_if<T>(s)) return *x;
   if (has(id)) return std::nullopt;  // set, but not this element (or not of this type): no default
-  if (auto d = default_of(input_spec(id)))
+  if (const std::optional<Scalar>& d = default_of(id))
     if (const auto* x = std::get_if<T>(&*d)) return *x;
   return std::nullopt;
 }
@@ -90,7 +98,7 @@ Dimension InputSet::dimension_of(InputId id, std::size_t element) const {
 }
 
 void InputSet::set(InputId id, InputValue value) {
-  values_[index(id)] = std::move(value);
+  values_[index(id)] = std::make_shared<const InputValue>(std::move(value));
   set_here_[index(id)] = true;
 }
 
@@ -102,11 +110,16 @@ void InputSet::carry(const InputSet& previous) {
       continue;
     }
     // As in a NAMELIST read, a group that sets some elements of an array keeps the others.
-    std::vector<std::optional<Scalar>>& mine = values_[i]->elements;
+    const std::vector<std::optional<Scalar>>& mine = values_[i]->elements;
     const std::vector<std::optional<Scalar>>& theirs = previous.values_[i]->elements;
-    if (mine.size() < theirs.size()) mine.resize(theirs.size());
+    bool complete = mine.size() >= theirs.size();
+    for (std::size_t e = 0; e < theirs.size() && complete; ++e) complete = !theirs[e] || mine[e];
+    if (complete) continue;
+    auto merged = std::make_shared<InputValue>(*values_[i]);
+    if (merged->elements.size() < theirs.size()) merged->elements.resize(theirs.size());
     for (std::size_t e = 0; e < theirs.size(); ++e)
-      if (!mine[e]) mine[e] = theirs[e];
+      if (!merged->elements[e]) merged->elements[e] = theirs[e];
+    values_[i] = std::move(merged);
   }
 }
 

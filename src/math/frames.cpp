@@ -29,9 +29,13 @@ Mat3 make_C_LI(double launch_lat_rad, double launch_inertial_lon_rad, double lau
 }
 
 Mat3 make_C_BL(const InertialEulerAngles& angles) {
-  const auto [cf, sf] = cos_sin(angles.roll_rad);
-  const auto [cy, sy] = cos_sin(angles.yaw_rad);
-  const auto [cq, sq] = cos_sin(angles.pitch_rad);
+  return make_C_BL(cos_sin(angles.roll_rad), cos_sin(angles.yaw_rad), cos_sin(angles.pitch_rad));
+}
+
+Mat3 make_C_BL(CosSin roll, CosSin yaw, CosSin pitch) {
+  const auto [cf, sf] = roll;
+  const auto [cy, sy] = yaw;
+  const auto [cq, sq] = pitch;
   Mat3 C;  // Eq. III-5
   C << cq * cy, cq * sy * cf + sq * sf, cq * sy * sf - sq * cf,
        -sy, cy * cf, cy * sf,
@@ -58,15 +62,24 @@ Mat3 make_C_GI(const Vec3& r_I) {
   // sqrt of the sum of squares, not std::hypot: no overflow is possible at planetary distances,
   // and hypot's care costs more than the rest of the matrix.
   const double rho = std::sqrt(r_I.x() * r_I.x() + r_I.y() * r_I.y());
-  const double r = std::sqrt(rho * rho + r_I.z() * r_I.z());
+  return make_C_GI(r_I, rho, std::sqrt(rho * rho + r_I.z() * r_I.z()));
+}
+
+Mat3 make_C_GI(const Vec3& r_I, double equatorial_distance_m, double radius_m) {
+  const double rho = equatorial_distance_m;
   if (rho == 0.0) return C_GI_from(r_I.z() < 0.0 ? -1.0 : 1.0, 0.0, 0.0, 1.0);  // over a pole: longitude 0
-  return C_GI_from(r_I.z() / r, rho / r, r_I.y() / rho, r_I.x() / rho);
+  const double inv_r = 1.0 / radius_m, inv_rho = 1.0 / rho;
+  return C_GI_from(r_I.z() * inv_r, rho * inv_r, r_I.y() * inv_rho, r_I.x() * inv_rho);
 }
 
 Mat3 make_C_BG(const RelativeEulerAngles& angles) {
-  const auto [cy, sy] = cos_sin(angles.yaw_rad);
-  const auto [cq, sq] = cos_sin(angles.pitch_rad);
-  const auto [cf, sf] = cos_sin(angles.roll_rad);
+  return make_C_BG(cos_sin(angles.yaw_rad), cos_sin(angles.pitch_rad), cos_sin(angles.roll_rad));
+}
+
+Mat3 make_C_BG(CosSin yaw, CosSin pitch, CosSin roll) {
+  const auto [cy, sy] = yaw;
+  const auto [cq, sq] = pitch;
+  const auto [cf, sf] = roll;
   Mat3 C;  // Eq. III-7
   C << cq * cy, cq * sy, -sq,
        sf * sq * cy - cf * sy, sf * sq * sy + cf * cy, sf * cq,
@@ -85,9 +98,13 @@ Mat3 make_C_AG(double azimuth_rad, double flight_path_angle_rad) {
 }
 
 Mat3 make_C_BA(const AerodynamicAngles& angles) {
-  const auto [cs, ss] = cos_sin(angles.bank_rad);
-  const auto [cb, sb] = cos_sin(angles.sideslip_rad);
-  const auto [ca, sa] = cos_sin(angles.attack_rad);
+  return make_C_BA(cos_sin(angles.bank_rad), cos_sin(angles.sideslip_rad), cos_sin(angles.attack_rad));
+}
+
+Mat3 make_C_BA(CosSin bank, CosSin sideslip, CosSin attack) {
+  const auto [cs, ss] = bank;
+  const auto [cb, sb] = sideslip;
+  const auto [ca, sa] = attack;
   Mat3 C;  // Eq. III-9
   C << ca * cb, -ca * sb * cs + sa * ss, -ca * sb * ss - sa * cs,
        sb, cb * cs, cb * ss,

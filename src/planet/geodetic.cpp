@@ -116,6 +116,13 @@ GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m) 
   return bowring_normal(shape, rho_m, z_m);
 }
 
+double geodetic_height_m(const Spheroid& shape, double rho_m, double z_m) {
+  // On a sphere the height is the distance from the centre less the radius: the normal's
+  // direction (two divisions) is not needed.
+  if (shape.eccentricity_squared() == 0.0) return std::sqrt(sq(rho_m) + sq(z_m)) - shape.equatorial_radius_m();
+  return geodetic_normal(shape, rho_m, z_m).height_m;
+}
+
 LatitudeHeight geodetic_lat_height(const Spheroid& shape, double rho_m, double z_m) {
   const GeodeticNormal n = geodetic_normal(shape, rho_m, z_m);
   return {std::atan2(n.sin_lat, n.cos_lat), n.height_m};

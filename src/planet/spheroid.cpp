@@ -32,6 +32,7 @@ double Spheroid::surface_radius_m(double geocentric_lat_rad) const {
 }
 
 double Spheroid::surface_radius_from_sin_lat_m(double sin_geocentric_lat) const {
+  if (k_ == 1.0) return a_;  // a sphere: what the formula gives, without its square root and division
   return a_ / std::sqrt(1.0 + (k_ - 1.0) * sin_geocentric_lat * sin_geocentric_lat);  // Eq. IV-1
 }
 

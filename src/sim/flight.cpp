@@ -354,8 +354,8 @@ class Flight {
   // The phase of event `index`: its group's inputs over those in force (the carry-over rule).
   bool start_phase(std::size_t index) {
     const input::Phase& group = deck_->phases.at(index);
-    input::Phase next = group;
-    next.inputs = group.own_inputs;
+    input::Phase next{.event_number = group.event_number, .event_type = group.event_type, .inputs = group.own_inputs,
+                      .own_inputs = group.own_inputs, .loc = group.loc};
     next.inputs.carry(active_.inputs);
     Diagnostics problems;
     std::optional<PhaseSetup> setup = build_phase(*deck_, next, t_, range_origin_, referenced_, problems);
@@ -441,9 +441,13 @@ class Flight {
     std::from_chars(digits.data(), written.ptr, next_print_s_);
   }
 
+  // A print row's auxiliary outputs are computed only for an observer: nothing else reads them
+  // (events, aborts and the flight's end compute their own), so the search's trajectories skip them.
   void print_row() {
-    dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
-    if (observer_) observer_->row(values_, std::nullopt);
+    if (observer_) {
+      dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
+      observer_->row(values_, std::nullopt);
+    }
     advance_print_time();
   }
 

@@ -115,7 +115,7 @@ class SteeringBuilder {
       const AngleSet set = option == "INERTIAL" ? AngleSet::inertial_euler
                            : option == "RELATIVE" ? AngleSet::relative_euler
                                                   : AngleSet::aerodynamic;
-      guidance::AngularSteering steering{.set = set, .channels = {}};
+      guidance::AngularSteering steering{.set = set, .channels = {}, .constant_angles = {}};
       const std::array<std::size_t, 3> used = set_channels(set);
       for (std::size_t k = 0; k < 3; ++k) steering.channels[k] = channel_law(channels()[used[k]], start.carried[k]);
       for (std::size_t c = 0; c < channels().size(); ++c)
@@ -433,6 +433,7 @@ std::optional<Diagnostic> start_steering(const input::Deck& deck, const Steering
       *constant = 0.0;
       *constant = carried_angle - guidance::commanded_angle(law, at_start);
     }
+    guidance::remember_constant_angles(*angular);
     return std::nullopt;
   }
   math::Quaternion q;  // rate steering: the initial quaternion (Eqs. V-42 to V-44)

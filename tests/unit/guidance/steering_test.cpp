@@ -40,7 +40,7 @@ TEST(AngularSteering, EachSetMeasuresItsAnglesFromItsFrame) {
 
 TEST(AngularSteering, SeparateChannelsEachFollowTheirOwnLaw) {
   // Pitch by a polynomial in TDURP (0.1 + 0.02 t), yaw constant, roll by feedback on ALTITO.
-  AngularSteering steering{.set = AngleSet::inertial_euler, .channels = {}};
+  AngularSteering steering{.set = AngleSet::inertial_euler, .channels = {}, .constant_angles = {}};
   steering.channels[0] = FeedbackLaw{.nominal_rad = 0.0, .function = variable_id("ALTITO"), .function_rate = {},
                                      .desired = 1000.0, .desired_rate = 0.0, .displacement_gain = 1e-4,
                                      .rate_gain = 0.0};

@@ -9,11 +9,13 @@
 //     which the equations of motion integrate (state_layout.hpp).
 
 #include <array>
+#include <optional>
 #include <variant>
 
 #include "openpost/core/linear_algebra.hpp"
 #include "openpost/core/variable_values.hpp"
 #include "openpost/guidance/channel_law.hpp"
+#include "openpost/math/attitude.hpp"
 
 namespace openpost::guidance {
 
@@ -21,10 +23,25 @@ enum class AngleSet { aerodynamic, inertial_euler, relative_euler };
 
 // The channels in the order of each set's name: aerodynamic (alpha, beta, bank), inertial Euler
 // (roll, yaw, pitch), relative Euler (yaw, pitch, roll).
+// An angle with its cosine and sine.
+struct KnownAngle {
+  double rad = 0.0;
+  math::CosSin cs;
+};
+
 struct AngularSteering {
   AngleSet set = AngleSet::aerodynamic;
   std::array<ChannelLaw, 3> channels;
+  // The angle of each channel whose law is a constant, with its cosine and sine, as
+  // remember_constant_angles found them: the attitude then evaluates no trigonometric function
+  // for that channel (a held yaw or bank would otherwise cost a sincos at every derivative).
+  std::array<std::optional<KnownAngle>, 3> constant_angles;
 };
+
+// Fills steering.constant_angles from the laws as they now are (call it once they are final, when
+// the phase starts). A law changed afterwards only costs the saving: the cosine and sine are
+// reused only for the very angle (bit for bit) they were computed from.
+void remember_constant_angles(AngularSteering& steering);
 
 // Rate steering: the body rates (omega_x, omega_y, omega_z) of the body relative to the inertial
 // frame, in body axes, drive the quaternion. Option 1 of the manual's nine gives them as cubic
@@ -54,6 +71,10 @@ struct ReferenceFrames {
 // [AB][GA][IG] (Eqs. III-9, III-8, III-6), [LB][IL] (Eqs. III-5, III-2) or [GB][IG] (Eqs. III-7,
 // III-6).
 [[nodiscard]] Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames);
+
+// The same for the steering's angles in channel order, using its remembered constant angles.
+[[nodiscard]] Mat3 attitude_C_BI(const AngularSteering& steering, const std::array<double, 3>& angles,
+                                 const ReferenceFrames& frames);
 
 // The body rates and the angle rates of rate steering's polynomials at `values` (rad/s, in
 // their orders; those the option does not take are 0).

@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -65,7 +66,9 @@ class InputSet {
   static std::size_t index(InputId id) { return static_cast<std::size_t>(id); }
   template <typename T>
   [[nodiscard]] std::optional<T> typed(InputId id, std::size_t element) const;
-  std::vector<std::optional<InputValue>> values_;
+  // Shared, never changed once set: copying a set (every phase start carries one) copies
+  // pointers, not the values, their elements and source locations.
+  std::vector<std::shared_ptr<const InputValue>> values_;
   std::vector<bool> set_here_;
 };
 

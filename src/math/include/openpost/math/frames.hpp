@@ -32,6 +32,7 @@ namespace openpost::math {
 
 // [LB], Eq. III-5: launch to body, from the inertial Euler angles (roll, yaw, pitch).
 [[nodiscard]] Mat3 make_C_BL(const InertialEulerAngles& angles);
+[[nodiscard]] Mat3 make_C_BL(CosSin roll, CosSin yaw, CosSin pitch);  // from their cosines and sines
 
 // [IG], Eq. III-6: inertial to geographic, from the geocentric latitude and inertial longitude.
 [[nodiscard]] Mat3 make_C_GI(double geocentric_lat_rad, double inertial_lon_rad);
@@ -40,8 +41,12 @@ namespace openpost::math {
 // latitude and longitude are ratios of the position's components); over a pole, longitude 0.
 [[nodiscard]] Mat3 make_C_GI(const Vec3& r_I);
 
+// The same when the distance from the spin axis sqrt(x^2 + y^2) and the radius |r_I| are known.
+[[nodiscard]] Mat3 make_C_GI(const Vec3& r_I, double equatorial_distance_m, double radius_m);
+
 // [GB], Eq. III-7: geographic to body, from the relative Euler angles (yaw, pitch, roll).
 [[nodiscard]] Mat3 make_C_BG(const RelativeEulerAngles& angles);
+[[nodiscard]] Mat3 make_C_BG(CosSin yaw, CosSin pitch, CosSin roll);  // from their cosines and sines
 
 // [GA], Eq. III-8: geographic to atmosphere-relative velocity system, from the relative flight
 // azimuth Az_A (clockwise from North) and flight-path angle gamma_A (positive up).
@@ -49,6 +54,7 @@ namespace openpost::math {
 
 // [AB], Eq. III-9: velocity system to body, from the aerodynamic angles (bank, sideslip, attack).
 [[nodiscard]] Mat3 make_C_BA(const AerodynamicAngles& angles);
+[[nodiscard]] Mat3 make_C_BA(CosSin bank, CosSin sideslip, CosSin attack);  // from their cosines and sines
 
 // [IP], Eq. III-10: inertial to planet-fixed after the planet has turned omega_p * t.
 [[nodiscard]] Mat3 make_C_EI(double planet_rate_rad_s, double time_s);

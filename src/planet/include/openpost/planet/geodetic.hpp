@@ -44,6 +44,9 @@ struct GeodeticNormal {
 };
 [[nodiscard]] GeodeticNormal geodetic_normal(const Spheroid& shape, double rho_m, double z_m);
 
+// Its height alone (the equations of motion's ALTITO), the same number at less cost on a sphere.
+[[nodiscard]] double geodetic_height_m(const Spheroid& shape, double rho_m, double z_m);
+
 // Planet-fixed position r_E to geodetic coordinates (exact); the longitude is in (-pi, pi].
 [[nodiscard]] GeodeticPosition geodetic_from_r_E(const Spheroid& shape, const Vec3& r_E);
 
