@@ -46,9 +46,12 @@ Mat3 velocity_frame_C_AG(const Vec3& v_G) {
 
 Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI, const Vec3& v_air_G,
                            VariableValues& values, const SolvedAngles& solved) {
-  const guidance::ReferenceFrames frames{.C_LI = model.C_LI, .C_GI = C_GI, .C_AG = velocity_frame_C_AG(v_air_G)};
-  Attitude a;
   const std::optional<guidance::AngleSet> steered_set = steered_angle_set(model);
+  // [GA] only where it is read: aerodynamic steering and the aerodynamic angles' outputs.
+  const bool needs_C_AG = steered_set == guidance::AngleSet::aerodynamic || model.derivative_needs_aerodynamic_angles;
+  const guidance::ReferenceFrames frames{.C_LI = model.C_LI, .C_GI = C_GI,
+                                         .C_AG = needs_C_AG ? velocity_frame_C_AG(v_air_G) : Mat3::Identity()};
+  Attitude a;
   if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
     std::array<double, 3> angles = guidance::commanded_angles(*angular, values);
     for (std::size_t k = 0; k < 3; ++k) angles[k] = solved[k].value_or(angles[k]);
@@ -64,11 +67,13 @@ Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, 
   }
   set_body_axes(values, a.C_BI);
   // The angle of attack's cosine and sine: as commanded, else from the relative wind in body
-  // axes, the first column of [AB] = [IB][IA]^T (Eqs. V-19, VII-8), as in its extraction.
+  // axes, the first column of [AB] = [IB][IA]^T (Eqs. V-19, VII-8), as in its extraction. That
+  // column is along v_air (its magnitude cancels below), or North at rest, as [GA] takes it.
   if (steered_set == guidance::AngleSet::aerodynamic) {
     a.attack = math::cos_sin(values[kAlpha]);
   } else {
-    const Vec3 wind_B = a.C_BI * (C_GI.transpose() * frames.C_AG.row(0).transpose());
+    const Vec3 wind_G = v_air_G == Vec3::Zero() ? Vec3::UnitX() : v_air_G;
+    const Vec3 wind_B = a.C_BI * (C_GI.transpose() * wind_G);
     const double n = std::sqrt(wind_B.x() * wind_B.x() + wind_B.z() * wind_B.z());
     if (n > 0.0) {
       const double per_n = 1.0 / n;

@@ -34,16 +34,16 @@ class Builder {
 
   planet::PlanetConstants planet() {
     planet::PlanetConstants c = *planet::planet_preset(phase_.inputs.text(input_id("PLANET")).value_or("FISHER1960"));
-    const auto override_with = [&](std::string_view name, double& field) {
-      if (const auto v = phase_.inputs.real(*find_input(GroupKind::gendat, name))) field = *v;
+    const auto override_with = [&](InputId id, double& field) {
+      if (const auto v = phase_.inputs.real(id)) field = *v;
     };
-    override_with("RE", c.equatorial_radius_m);
-    override_with("RP", c.polar_radius_m);
-    override_with("OMEGA", c.rotation_rate_rad_s);
-    override_with("MU", c.mu_m3_s2);
-    override_with("J2", c.j2);
-    override_with("J3", c.j3);
-    override_with("J4", c.j4);
+    override_with(input_id("RE"), c.equatorial_radius_m);
+    override_with(input_id("RP"), c.polar_radius_m);
+    override_with(input_id("OMEGA"), c.rotation_rate_rad_s);
+    override_with(input_id("MU"), c.mu_m3_s2);
+    override_with(input_id("J2"), c.j2);
+    override_with(input_id("J3"), c.j3);
+    override_with(input_id("J4"), c.j4);
     const Diagnostics problems = planet::validate(c);
     for (Diagnostic d : problems.items())
       report(out_, std::move(d), loc_of(phase_, input_id("PLANET")), key(phase_, "PLANET"),

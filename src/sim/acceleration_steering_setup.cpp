@@ -20,8 +20,6 @@ using messages::number_text;
 constexpr VariableId kThrottle = variable_id("ETA");
 constexpr double kDefaultToleranceDeckUnits = 1e-6;
 
-InputId gendat(std::string_view name) { return *input::find_input(input::GroupKind::gendat, name); }
-
 // What the force part of the derivative computes from the controls (force_stage.hpp): the
 // forces, accelerations, propulsion, trim and attitude outputs; not gravity (before it), the body
 // rates (after it), the steering's own residuals, nor what the last event added.
@@ -40,12 +38,14 @@ class Builder {
       : deck_(deck), phase_(phase), inputs_(phase.inputs), out_(out) {}
 
   bool build(const std::optional<std::array<VariableId, 3>>& channels, dynamics::FlightModel& model) {
-    if (!inputs_.logical(gendat("GASTR")).value_or(false)) {
-      for (const char* name : {"GACTL", "GAVAR", "GAVAL", "GATOL", "GAITER", "GAMIN", "GAMAX"})
-        unused_if_set(gendat(name), "generalized acceleration steering is off (GASTR = .FALSE.)");
+    if (!inputs_.logical(input::input_id("GASTR")).value_or(false)) {
+      for (const InputId id : {input::input_id("GACTL"), input::input_id("GAVAR"), input::input_id("GAVAL"),
+                               input::input_id("GATOL"), input::input_id("GAITER"), input::input_id("GAMIN"),
+                               input::input_id("GAMAX")})
+        unused_if_set(id, "generalized acceleration steering is off (GASTR = .FALSE.)");
       return ok_;
     }
-    const std::size_t controls = leading(gendat("GACTL")), equations = leading(gendat("GAVAR"));
+    const std::size_t controls = leading(input::input_id("GACTL")), equations = leading(input::input_id("GAVAR"));
     if (controls == 0 || controls != equations) {
       report(make_diagnostic(messages::steering_not_square, event(), controls, equations));
       return false;
@@ -58,7 +58,7 @@ class Builder {
     }
     guidance::AccelerationSteering steering;
     steering.count = controls;
-    steering.max_iterations = static_cast<std::size_t>(inputs_.integer(gendat("GAITER")).value_or(20));
+    steering.max_iterations = static_cast<std::size_t>(inputs_.integer(input::input_id("GAITER")).value_or(20));
     for (std::size_t j = 0; j < controls; ++j) {
       steering.controls[j] = control(j, *channels, model, steering);
       steering.equations[j] = equation(j);
@@ -90,7 +90,7 @@ class Builder {
 
   guidance::SteeringControl control(std::size_t j, const std::array<VariableId, 3>& channels,
                                     const dynamics::FlightModel& model, const guidance::AccelerationSteering& so_far) {
-    const VariableId v = *inputs_.variable(gendat("GACTL"), j + 1);
+    const VariableId v = *inputs_.variable(input::input_id("GACTL"), j + 1);
     guidance::SteeringControl c{.kind = ControlKind::channel, .channel = 0, .variable = v,
                                 .lower = -std::numeric_limits<double>::infinity(),
                                 .upper = std::numeric_limits<double>::infinity()};
@@ -113,8 +113,8 @@ class Builder {
     }
     for (std::size_t k = 0; k < j; ++k)
       if (so_far.controls[k].variable == v) invalid(fmt::format("GACTL({}) is the same control", k + 1));
-    if (const std::optional<double> lower = inputs_.real(gendat("GAMIN"), j + 1)) c.lower = *lower;
-    if (const std::optional<double> upper = inputs_.real(gendat("GAMAX"), j + 1)) c.upper = *upper;
+    if (const std::optional<double> lower = inputs_.real(input::input_id("GAMIN"), j + 1)) c.lower = *lower;
+    if (const std::optional<double> upper = inputs_.real(input::input_id("GAMAX"), j + 1)) c.upper = *upper;
     if (!(c.lower < c.upper))
       invalid(fmt::format("its bounds GAMIN({0}) and GAMAX({0}) leave no room (lower {1}, upper {2}, SI)", j + 1,
                           c.lower, c.upper));
@@ -122,16 +122,16 @@ class Builder {
   }
 
   guidance::SteeringEquation equation(std::size_t j) {
-    const VariableId v = *inputs_.variable(gendat("GAVAR"), j + 1);
+    const VariableId v = *inputs_.variable(input::input_id("GAVAR"), j + 1);
     if (!computed_from_forces(v))
       report(make_diagnostic(messages::steering_equation_invalid, fmt::format("GAVAR({})", j + 1),
                              variable_info(v).name, event()));
-    const std::optional<double> target = inputs_.real(gendat("GAVAL"), j + 1);
+    const std::optional<double> target = inputs_.real(input::input_id("GAVAL"), j + 1);
     if (!target)
       report(make_diagnostic(messages::steering_input_missing, fmt::format("equation {}", j + 1), event(),
                              "generalized acceleration steering (GASTR)",
                              fmt::format("GAVAL({0}), the value GAVAR({0}) is held at", j + 1)));
-    const double tolerance = inputs_.real(gendat("GATOL"), j + 1)
+    const double tolerance = inputs_.real(input::input_id("GATOL"), j + 1)
                                  .value_or(to_si(kDefaultToleranceDeckUnits, variable_info(v).dimension, deck_.units));
     return {.variable = v, .target = target.value_or(0.0), .tolerance = tolerance};
   }

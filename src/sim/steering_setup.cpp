@@ -34,6 +34,14 @@ using messages::number_text;
 constexpr std::array<std::string_view, 11> kLawSuffixes{"LAW", "PC",  "PCV", "TAB", "PLE", "PLV",
                                                         "FBV", "FBR", "FBD", "KD",  "KR"};
 
+// The inputs of rate steering alone.
+constexpr std::array kRateSteeringInputs{
+    input::input_id("RATOPT"),  input::input_id("WXPC"),    input::input_id("WYPC"),    input::input_id("WZPC"),
+    input::input_id("WXPCV"),   input::input_id("WYPCV"),   input::input_id("WZPCV"),   input::input_id("ALPDPC"),
+    input::input_id("ALPDPCV"), input::input_id("BETDPC"),  input::input_id("BETDPCV"), input::input_id("BNKDPC"),
+    input::input_id("BNKDPCV"), input::input_id("YAWDPC"),  input::input_id("YAWDPCV"), input::input_id("PITDPC"),
+    input::input_id("PITDPCV"), input::input_id("ROLDPC"),  input::input_id("ROLDPCV")};
+
 struct Channel {
   Channel(std::string prefix_, std::string label_, std::optional<InputId> constant_)
       : prefix(std::move(prefix_)), label(std::move(label_)), constant(constant_) {
@@ -121,10 +129,8 @@ class SteeringBuilder {
       for (std::size_t c = 0; c < channels().size(); ++c)
         if (std::find(used.begin(), used.end(), c) == used.end())
           unused_channel(channels()[c], fmt::format("STEER = '{}' does not steer the {}", option, channels()[c].label));
-      for (const char* rate : {"RATOPT", "WXPC", "WYPC", "WZPC", "WXPCV", "WYPCV", "WZPCV", "ALPDPC", "ALPDPCV", "BETDPC",
-                               "BETDPCV", "BNKDPC", "BNKDPCV", "YAWDPC", "YAWDPCV", "PITDPC", "PITDPCV", "ROLDPC",
-                               "ROLDPCV"})
-        unused_if_set(*input::find_input(input::GroupKind::gendat, rate), "only rate steering (STEER = 'RATES') uses it");
+      for (const InputId rate : kRateSteeringInputs)
+        unused_if_set(rate, "only rate steering (STEER = 'RATES') uses it");
       model.steering = std::move(steering);
     }
     if (!ok_) return std::nullopt;
