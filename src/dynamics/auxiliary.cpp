@@ -3,6 +3,7 @@
 #include <numbers>
 #include <optional>
 
+#include "openpost/core/constants.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/math/angles.hpp"
 #include "openpost/math/frames.hpp"
@@ -44,6 +45,16 @@ bool written_by_target_derivative(VariableId variable) {
   return std::ranges::any_of(kTargetDerivativeOutputs, [&](const Triple& t) { return in(t, variable); });
 }
 
+// The velocity margin (Eq. VII-29), the margin required (DVMPCT percent of VIDEAL) and the excess
+// velocity (Eq. VII-30), from the weights, ISPV and VIDEAL the derivative wrote.
+void set_velocity_margin(const FlightModel& model, VariableValues& values) {
+  const double weight_N = values[kWeight];
+  const double propellant_N = values[kPropellant];
+  values[kVelocityMargin] = kStandardGravity_m_s2 * values[kVacuumIsp] * std::log(weight_N / (weight_N - propellant_N));
+  values[kMarginRequired] = 0.01 * model.margin_percent * values[kVelocityLosses[0]];
+  values[kExcessVelocity] = values[kVelocityMargin] - values[kMarginRequired];
+}
+
 }  // namespace
 
 bool is_unsteered_aerodynamic_angle(const FlightModel& model, VariableId variable) {
@@ -75,6 +86,7 @@ AuxiliaryGroups auxiliary_groups_of(const FlightModel& model, VariableId variabl
   g.target = category == "target" && !written_by_target_derivative(variable);
   g.attitude_rates = std::ranges::find(kAttitudeAngleRates, variable) != kAttitudeAngleRates.end() ||
                      (in(kBodyRates, variable) && steered_angle_set(model).has_value());
+  g.velocity_margin = variable == kVelocityMargin || variable == kMarginRequired || variable == kExcessVelocity;
   return g;
 }
 
@@ -144,6 +156,7 @@ void evaluate_auxiliary(const FlightModel& model, std::span<const double> x, Var
   if (groups.sun) set_sun(model, values);
   if (groups.target) set_target(model, values);
   if (groups.attitude_rates) set_attitude_rates(model, x, values);
+  if (groups.velocity_margin) set_velocity_margin(model, values);
 }
 
 }  // namespace openpost::dynamics

@@ -21,7 +21,8 @@ using namespace variable_groups;
 static_assert(kVelocityLosses.size() <= kVelocityLossCount);
 
 // Velocity losses (Eq. VII-28) along u, the inertial or atmosphere-relative velocity's direction
-// (the thrust's while that velocity is zero), and the margin (Eqs. VII-29, VII-30). By
+// (the thrust's while that velocity is zero); the margin (Eqs. VII-29, VII-30) is an auxiliary
+// output (AuxiliaryGroups::velocity_margin). By
 // construction VIDEAL - TVLR - DLR - GLR - ATLR is the integral of the rate of change of |V_I|
 // (inertial losses; the relative ones leave out the frame's rotation and the wind).
 void velocity_losses(const FlightModel& model, const vehicle::PropulsionOutput& thrust, const Vec3& aero_force_B_N,
@@ -48,11 +49,6 @@ void velocity_losses(const FlightModel& model, const vehicle::PropulsionOutput& 
   dxdt[k + 3] = -g_I.dot(u_I);  // gravity loss
   for (std::size_t i = 0; i < kVelocityLosses.size(); ++i) values[kVelocityLosses[i]] = x[k + i];
   values[kLossSum] = x[k] - x[k + 1] - x[k + 2] - x[k + 3] - x[k + 4];
-  const double weight_N = values[kWeight];
-  const double propellant_N = values[kPropellant];
-  values[kVelocityMargin] = kStandardGravity_m_s2 * values[kVacuumIsp] * std::log(weight_N / (weight_N - propellant_N));
-  values[kMarginRequired] = 0.01 * model.margin_percent * x[k];
-  values[kExcessVelocity] = values[kVelocityMargin] - values[kMarginRequired];
 }
 
 }  // namespace

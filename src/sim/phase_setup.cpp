@@ -98,11 +98,11 @@ std::vector<VariableId> model_reads(const dynamics::FlightModel& model, std::spa
   return reads;
 }
 
-// The outputs computed from the attitude or the target vehicle, which the derivative knows only
-// at its end: the user integrands may read them (the derivative computes them just before), its
-// models may not. The target's own state and the relative state are written there too.
+// The outputs computed from the attitude, the forces (the velocity margin) or the target vehicle,
+// which the derivative knows only at its end: the user integrands may read them (the derivative
+// computes them just before), its models may not. The target's own state and the relative state are written there too.
 bool computed_late(VariableId v, const dynamics::AuxiliaryGroups& g) {
-  return g.tracking || g.sun || g.target || variable_info(v).category == "target";
+  return g.tracking || g.sun || g.target || g.velocity_margin || variable_info(v).category == "target";
 }
 
 // Which auxiliary outputs the derivative computes itself (FlightModel): the unsteered attitude

@@ -216,10 +216,11 @@ $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 150.0 $END
 }
 
 // The same variables may not be read by a model of the derivative: an aerodynamic table whose
-// argument is the Sun's cone angle, or a station's elevation, would need the forces it determines
-// (SIM_MODEL_READS_LATE_OUTPUT, with the hint that INTGV may take it). Nothing is flown.
+// argument is the Sun's cone angle, a station's elevation or the velocity margin (from ISPV)
+// would need the forces it determines (SIM_MODEL_READS_LATE_OUTPUT, with the hint that INTGV may
+// take it). Nothing is flown.
 TEST(UserIntegrals, AnAerodynamicTableOfATrackingOrSunVariableIsRefusedWhenFlown) {
-  for (const std::string variable : {"SCONE", "TKELV1"}) {
+  for (const std::string variable : {"SCONE", "TKELV1", "DVMAR"}) {
     SCOPED_TRACE(variable);
     const FlightResult result = fly_text(fmt::format(R"($GENDAT
   PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,
