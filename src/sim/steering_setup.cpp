@@ -128,7 +128,9 @@ class SteeringBuilder {
       for (std::size_t k = 0; k < 3; ++k) steering.channels[k] = channel_law(channels()[used[k]], start.carried[k]);
       for (std::size_t c = 0; c < channels().size(); ++c)
         if (std::find(used.begin(), used.end(), c) == used.end())
-          unused_channel(channels()[c], fmt::format("STEER = '{}' does not steer the {}", option, channels()[c].label));
+          unused_channel(channels()[c], [&] {
+            return fmt::format("STEER = '{}' does not steer the {}", option, channels()[c].label);
+          });
       for (const InputId rate : kRateSteeringInputs)
         unused_if_set(rate, "only rate steering (STEER = 'RATES') uses it");
       model.steering = std::move(steering);
@@ -147,7 +149,16 @@ class SteeringBuilder {
     ok_ = false;
   }
 
-  void unused_if_set(InputId id, std::string_view why) {
+  // The reason `why` of a report: text, or a function that formats it, called only when there is
+  // something to report (the inputs are checked at every phase start of every trajectory).
+  template <class Why>
+  static std::string reason(const Why& why) {
+    if constexpr (std::is_invocable_v<const Why&>) return why();
+    else return std::string(why);
+  }
+
+  template <class Why>
+  void unused_if_set(InputId id, const Why& why) {
     const input::InputValue* value = phase_.own_inputs.find(id);
     if (!value) return;
     const std::string_view name = input::input_spec(id).name;
@@ -155,18 +166,19 @@ class SteeringBuilder {
       if (value->elements[e - 1])
         report(make_diagnostic(messages::steering_input_unused,
                                value->elements.size() > 1 ? fmt::format("{}({})", name, e) : std::string(name),
-                               number_text(phase_.event_number), why));
+                               number_text(phase_.event_number), reason(why)));
   }
 
   // A channel the steering does not use: none of its law's inputs may be set in the group (its
   // constant ALPHA, BETA, BNKANG may: they are outputs too, and initialise rate steering).
-  void unused_channel(const Channel& c, std::string_view why) {
+  template <class Why>
+  void unused_channel(const Channel& c, const Why& why) {
     for (const char* suffix : {"LAW", "PCV", "TAB", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"})
       unused_if_set(c.id(suffix), why);
     for (std::size_t e = 2; e <= 4; ++e)
       if (set_here(c.id("PC"), e))
         report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
-                               number_text(phase_.event_number), why));
+                               number_text(phase_.event_number), reason(why)));
   }
 
   // Reports a law argument computed after the attitude.
@@ -202,13 +214,13 @@ class SteeringBuilder {
   ChannelLaw channel_law(const Channel& c, bool& carried) {
     const std::string law = inputs_.text(c.id("LAW")).value_or("POLY");
     const auto not_for = [&](std::initializer_list<const char*> suffixes) {
-      const std::string why = fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix);
+      const auto why = [&] { return fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix); };
       for (const char* suffix : suffixes) unused_if_set(c.id(suffix), why);
       if (law != "POLY")
         for (std::size_t e = 2; e <= 4; ++e)
           if (set_here(c.id("PC"), e))
             report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
-                                   number_text(phase_.event_number), why));
+                                   number_text(phase_.event_number), why()));
     };
     if (law == "TABLE") {
       not_for({"PCV", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"});
