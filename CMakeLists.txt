@@ -34,6 +34,7 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 include(cmake/Warnings.cmake)
+include(cmake/LinkTimeOptimization.cmake)
 include(cmake/Domains.cmake)
 
 add_subdirectory(src)

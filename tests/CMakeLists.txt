@@ -1,3 +1,9 @@
+# The test programs link the domain libraries' ordinary machine code, never a whole-program
+# optimization (cmake/LinkTimeOptimization.cmake).
+if(OPENPOST_LTO)
+  add_link_options(-fno-lto)
+endif()
+
 # The test programs share one precompiled header (GoogleTest, Eigen, fmt), built once here.
 add_library(openpost_test_pch OBJECT support/precompiled_header_anchor.cpp)
 target_link_libraries(openpost_test_pch PRIVATE openpost_core openpost_warnings GTest::gtest GTest::gmock)

@@ -9,6 +9,7 @@ add_executable(openpost
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_optimize openpost_output openpost_warnings
                       CLI11::CLI11 fmt::fmt)
+openpost_link_mode(openpost WHOLE_PROGRAM)
 
 # The reference pages of docs/ come from the program's own tables. `cmake --build <dir> --target docs`
 # rewrites them in the source tree; the test docs.up_to_date fails when they are stale.
@@ -18,6 +19,7 @@ add_executable(openpost_docgen
 target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_integrators
                       openpost_vehicle openpost_orbit openpost_dynamics openpost_events openpost_sim openpost_input
                       openpost_warnings fmt::fmt)
+openpost_link_mode(openpost_docgen PLAIN)
 add_custom_target(docs
   COMMAND openpost_docgen ${PROJECT_SOURCE_DIR}/docs
   COMMENT "Writing docs/deck-reference.md, docs/variables.md, docs/messages.md")
