@@ -59,8 +59,10 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   const Vec3 v_I = velocity_I(x);
   const double mass_kg = x[kMassIndex];
   const Vec3 omega_I(0.0, 0.0, model.planet.rotation_rate_rad_s);
-  // The vehicle-model blocks of the state stand still unless their model moves them below.
-  std::fill(dxdt.begin() + kPropellantConsumedIndex, dxdt.begin() + kFirstIntegralIndex, 0.0);
+  // The vehicle-model blocks of the state stand still unless their model moves them below. Zeroed
+  // by Eigen's vector stores: std::fill compiles to `rep stos`, whose start-up costs more here.
+  constexpr int kVehicleBlocks = static_cast<int>(kFirstIntegralIndex - kPropellantConsumedIndex);
+  Eigen::Map<Eigen::Matrix<double, kVehicleBlocks, 1>>(dxdt.data() + kPropellantConsumedIndex).setZero();
 
   // Position over the oblate planet (Eq. IV-1): the geodetic height without its latitude.
   values[kTime] = t;

@@ -1,9 +1,7 @@
 #include "openpost/guidance/steering.hpp"
 
-#include <bit>
-#include <cstdint>
-
 #include "openpost/math/frames.hpp"
+#include "openpost/math/same_bits.hpp"
 
 namespace openpost::guidance {
 
@@ -26,8 +24,6 @@ Mat3 attitude_C_BI(AngleSet set, const std::array<math::CosSin, 3>& cs, const Re
   return Mat3::Identity();
 }
 
-bool same_bits(double a, double b) { return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b); }
-
 }  // namespace
 
 Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames) {
@@ -39,7 +35,7 @@ Mat3 attitude_C_BI(const AngularSteering& steering, const std::array<double, 3>&
   std::array<math::CosSin, 3> cs;
   for (std::size_t k = 0; k < 3; ++k) {
     const std::optional<KnownAngle>& known = steering.constant_angles[k];
-    cs[k] = known && same_bits(known->rad, angles[k]) ? known->cs : math::cos_sin(angles[k]);
+    cs[k] = known && math::same_bits(known->rad, angles[k]) ? known->cs : math::cos_sin(angles[k]);
   }
   return attitude_C_BI(steering.set, cs, frames);
 }

@@ -1,7 +1,6 @@
 #include "openpost/integrators/adams.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -357,7 +356,7 @@ StepResult Adams::advance(detail::AdamsRhs rhs, void* system, detail::AdamsEvent
   // since the last (re)initialization (see the header: "Continuation with events").
   const bool roots_ok = n_events == 0 || (c.roots_continuous && c.n_events == n_events);
   const bool resume = end_valid_ && roots_ok && t == t_end_ && (dt > 0.0) == forward_ &&
-                      std::ranges::equal(x, part(2), same_bits);
+                      math::same_bits(x, part(2));
   end_valid_ = false;
   const double t1 = t + dt;
   // CVODE cannot start a step this short (CV_TOO_CLOSE); one Euler step is exact to rounding.

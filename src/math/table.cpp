@@ -202,17 +202,18 @@ template <std::size_t N>
 double Table<N>::interpolate(const Arguments& args) const {
   std::array<AxisStencil, N> stencils;
   bool clamped = false;
-  for (std::size_t axis = 0; axis < N; ++axis) stencils[axis] = stencil(axis, args[axis], clamped);
+  for (std::size_t axis = 0; axis < N; ++axis) set_stencil(axis, args[axis], clamped, stencils[axis]);
   if (clamped && outside_ == OutOfRange::clamp_count) clamp_counter_.increment();
   return contract<N - 1>(stencils, 0);
 }
 
+// `s` is filled in place, field by field: a returned copy would be read back by 16-byte loads of
+// 8-byte stores, which the processor cannot forward (a stall of about 12 cycles at every lookup).
 template <std::size_t N>
-typename Table<N>::AxisStencil Table<N>::stencil(std::size_t axis, double x, bool& clamped) const {
+void Table<N>::set_stencil(std::size_t axis, double x, bool& clamped, AxisStencil& s) const {
   const std::vector<double>& nodes = breakpoints_[axis];
   const std::size_t n = nodes.size();
-  AxisStencil s;  // one breakpoint: weight 1 on it, whatever x is
-  if (n == 1) return s;
+  if (n == 1) return;  // one breakpoint: s as constructed, weight 1 on it, whatever x is
 
   if (!(x >= nodes.front() && x <= nodes.back())) {  // also true for NaN
     switch (outside_) {
@@ -251,7 +252,6 @@ typename Table<N>::AxisStencil Table<N>::stencil(std::size_t axis, double x, boo
     s.weights[j] = numerator / denominator;
     if (std::abs(s.weights[j]) > std::abs(s.weights[s.reference])) s.reference = j;
   }
-  return s;
 }
 
 // Sum over the stencils of arguments 0..Axis of weight products times values; `offset` is the

@@ -226,7 +226,8 @@ class Flight {
   // re-flying locator of the other methods, which would restart CVODE at every trial.
   bool adams_step(integrators::Adams& adams, double t0, double dt, bool lands_on_print) {
     const dynamics::FlightModel& model = setup_->model;
-    std::optional<Diagnostic> error;
+    std::optional<Diagnostic>& error = step_error_;
+    error.reset();
     const auto criteria = [&](double t, std::span<const double> x, std::span<double> g) {
       ++result_.trial_steps;
       try {
@@ -305,7 +306,8 @@ class Flight {
   // evaluation is at the step's end, and it writes into `values` directly (which a failed step
   // leaves holding a trial's values).
   bool advance(double t, std::vector<double>& x, double dt, VariableValues& values) {
-    std::optional<Diagnostic> error;
+    std::optional<Diagnostic>& error = step_error_;
+    error.reset();
     PhaseSystem system{&setup_->model, &values, &error, &result_.derivative_evaluations};
     const integrators::StepResult r =
         std::visit([&](auto& s) { return s.step(system, t, std::span<double>(x), dt); }, *stepper_);
@@ -515,6 +517,9 @@ class Flight {
   std::vector<double> x_, x_start_, x_trial_, dxdt_;
   std::vector<int> directions_;  // of the watches, for CVODE's root finding (ADAMS)
   VariableValues values_, values_trial_, scratch_;  // scratch_: CVODE's evaluations (ADAMS)
+  // What a step's derivative raised (PhaseSystem): a member, not a local, whose construction would
+  // zero its 224 bytes at every step.
+  std::optional<Diagnostic> step_error_;
   std::vector<double> g_start_;  // each watch's criterion - target at the step's start
   dynamics::RangeOrigin range_origin_;  // where ranges are measured from (the initial state, RNGEVT)
   input::RangeReferenceSettings range_reference_;

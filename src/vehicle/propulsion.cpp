@@ -72,6 +72,29 @@ std::optional<Engine> make_engine(const EngineSettings& e, Diagnostics& out) {
   };
 }
 
+// Inlined into the sum over the engines, where its result then stays in registers: returned
+// through memory, it was read back by 16-byte loads of 8-byte stores, which the processor cannot
+// forward (a stall at every engine of every derivative).
+[[gnu::always_inline]] inline EngineOutput engine_output(const Engine& engine, const VariableValues& values, double eta,
+                                                       double pressure_Pa, double temperature_K) {
+  EngineOutput out;
+  if (engine.kind == EngineKind::rocket) {
+    out.vacuum_thrust_N =
+        eta * (engine.vacuum_thrust_table.empty() ? engine.vacuum_thrust_N : engine.vacuum_thrust_table.evaluate(values));
+    out.back_pressure_N = engine.exit_area_m2 * pressure_Pa;
+    out.thrust_N = out.vacuum_thrust_N - out.back_pressure_N;  // Eq. V-6
+    out.weight_flow_N_s = engine.flow_rate_table.empty()
+                              ? out.vacuum_thrust_N / engine.vacuum_isp_s  // Eq. V-8 (the weight flow: Isp in s)
+                              : eta * engine.flow_rate_table.evaluate(values);
+  } else {
+    const double delta = pressure_Pa / kJetReferencePressure_Pa;
+    const double theta = temperature_K / kJetReferenceTemperature_K;
+    out.thrust_N = delta * eta * engine.vacuum_thrust_table.evaluate(values);                            // Eqs. V-10, V-11
+    out.weight_flow_N_s = delta * std::sqrt(theta) * eta * engine.flow_rate_table.evaluate(values);  // Eq. V-12
+  }
+  return out;
+}
+
 }  // namespace
 
 Vec3 thrust_direction_B(double incidence_pitch_rad, double incidence_yaw_rad) {
@@ -102,23 +125,9 @@ double throttle_setting(const PropulsionModel& model, const VariableValues& valu
 
 EngineOutput evaluate_engine(const Engine& engine, const VariableValues& values, double eta, double pressure_Pa,
                              double temperature_K) {
-  EngineOutput out;
-  if (engine.kind == EngineKind::rocket) {
-    out.vacuum_thrust_N =
-        eta * (engine.vacuum_thrust_table.empty() ? engine.vacuum_thrust_N : engine.vacuum_thrust_table.evaluate(values));
-    out.back_pressure_N = engine.exit_area_m2 * pressure_Pa;
-    out.thrust_N = out.vacuum_thrust_N - out.back_pressure_N;  // Eq. V-6
-    out.weight_flow_N_s = engine.flow_rate_table.empty()
-                              ? out.vacuum_thrust_N / engine.vacuum_isp_s  // Eq. V-8 (the weight flow: Isp in s)
-                              : eta * engine.flow_rate_table.evaluate(values);
-  } else {
-    const double delta = pressure_Pa / kJetReferencePressure_Pa;
-    const double theta = temperature_K / kJetReferenceTemperature_K;
-    out.thrust_N = delta * eta * engine.vacuum_thrust_table.evaluate(values);                            // Eqs. V-10, V-11
-    out.weight_flow_N_s = delta * std::sqrt(theta) * eta * engine.flow_rate_table.evaluate(values);  // Eq. V-12
-  }
-  return out;
+  return engine_output(engine, values, eta, pressure_Pa, temperature_K);
 }
+
 
 EngineAngles engine_angles(const Engine& engine, const GimbalTrim& trim) {
   if (!engine.trims) return {engine.incidence_pitch_rad, engine.incidence_yaw_rad};
@@ -141,7 +150,7 @@ PropulsionOutput evaluate_propulsion_at(const PropulsionModel& model, double eta
   PropulsionOutput out;
   out.throttle = eta;
   for (const Engine& engine : model.engines) {
-    const EngineOutput e = evaluate_engine(engine, values, out.throttle, pressure_Pa, temperature_K);
+    const EngineOutput e = engine_output(engine, values, out.throttle, pressure_Pa, temperature_K);
     out.thrust_N += e.thrust_N;
     out.vacuum_thrust_N += e.vacuum_thrust_N;
     out.pressure_thrust_loss_N += e.back_pressure_N;

@@ -30,7 +30,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -97,7 +96,7 @@ class Encke {
   StepResult step(System auto&& system, double t, std::span<double> x, double dt) {
     if (x.size() != n_) detail::throw_state_size_mismatch(name, n_, x.size());
     if (const std::size_t bad = first_non_finite(x); bad < n_) return state_not_finite(bad, x[bad]);
-    const bool reuse = end_valid_ && t == t_end_ && std::ranges::equal(x, x1(), same_bits);
+    const bool reuse = end_valid_ && t == t_end_ && math::same_bits(x, x1());
     dense_valid_ = false;
     r_ref_[0] = read(x, ip_);
     v_ref_[0] = read(x, iv_);

@@ -15,7 +15,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -61,7 +60,7 @@ class ExplicitRungeKutta {
   // only if x.size() != dimension().
   StepResult step(System auto&& system, double t, std::span<double> x, double dt) {
     if (x.size() != n_) detail::throw_state_size_mismatch(name, n_, x.size());
-    const bool reuse = end_valid_ && t == t_end_ && std::ranges::equal(x, x1(), same_bits);
+    const bool reuse = end_valid_ && t == t_end_ && math::same_bits(x, x1());
     dense_valid_ = false;
     if (reuse) {
       std::ranges::copy(f1(), k(0).begin());

@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -68,7 +67,7 @@ class Laplace {
     if (x.size() != n_) detail::throw_state_size_mismatch(name, n_, x.size());
     if (const std::size_t bad = first_non_finite(x); bad < n_) return state_not_finite(bad, x[bad]);
     const bool with_others = !others_.empty();
-    const bool reuse = with_others && end_valid_ && t == t_end_ && std::ranges::equal(x, x1(), same_bits);
+    const bool reuse = with_others && end_valid_ && t == t_end_ && math::same_bits(x, x1());
     dense_valid_ = false;
     const Vec3 r0 = read(x, ip_);
     const Vec3 v0 = read(x, iv_);

@@ -3,7 +3,6 @@
 // of the step, so the caller can retry a shorter step (recoverable) or report the last good state
 // (fatal).
 
-#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -11,6 +10,7 @@
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/integrators/system.hpp"
+#include "openpost/math/same_bits.hpp"
 
 namespace openpost::integrators {
 
@@ -45,11 +45,5 @@ struct StepResult {
 
 // The result of a step whose new state has `value` (NaN or infinite) in `component`.
 [[nodiscard]] StepResult state_not_finite(std::size_t component, double value);
-
-// Bit-for-bit equality of two states' elements: a step that starts where the last one ended can
-// reuse its end-point derivative (or a multistep history).
-[[nodiscard]] inline bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
 
 }  // namespace openpost::integrators

@@ -102,7 +102,8 @@ class Table {
   explicit Table(const TableSpec& valid_spec);  // `valid_spec` has passed check_table_spec
   friend std::optional<Table> make_table<N>(const TableSpec& spec, Diagnostics& out);
 
-  [[nodiscard]] AxisStencil stencil(std::size_t axis, double x, bool& clamped) const;
+  // The stencil of argument `axis` at x into `s` (default-constructed), clamping x as `outside_` says.
+  void set_stencil(std::size_t axis, double x, bool& clamped, AxisStencil& s) const;
   template <std::size_t Axis>
   [[nodiscard]] double contract(const std::array<AxisStencil, N>& stencils, std::size_t offset) const;
   [[noreturn]] void throw_out_of_range(std::size_t axis, double x) const;
