@@ -5,10 +5,13 @@
 //   steering, drag, five events, ~1340 s at DT = 1 s with RK4; issue 6's target: a 600 s
 //   three-stage ascent under 1 ms).
 //   BM_*Derivative  one evaluate_derivative of the first phase's model, on printed states along the flight
-//   BM_*Run         fly(deck) from the parsed deck: set-up, steps, events; no output
+//   BM_*Run         fly(deck) from the parsed deck: set-up, steps, events; no output (as the
+//                   search flies its trajectories: print rows compute nothing without an observer)
 //   BM_AscentToOrbitRun  the ascent example without its 600 s coast (event 6, orbit insertion at
 //                   744 s, made the final event): the powered flight the target speaks of
 //   BM_Ascent600sRun  its first 600 s (event 6 at TIME = 600 s, the final event)
+//   BM_Ascent600sRunRows  the same with an observer taking the deck's 20 printed variables at
+//                   each of its 63 rows (what `openpost run` computes before its CSV writer)
 
 #include <benchmark/benchmark.h>
 
@@ -111,11 +114,28 @@ std::string ascent_600s_text() {
   return text;
 }
 
-void run(benchmark::State& state, const input::Deck& deck) {
+// Takes the printed variables of each row, as a writer would.
+class PrintedRows final : public sim::TrajectoryObserver {
+ public:
+  explicit PrintedRows(std::vector<VariableId> printed) : printed_(std::move(printed)) {}
+  void row(const VariableValues& values, std::optional<double>) override {
+    for (VariableId v : printed_) sum_ += values[v];
+    ++rows_;
+  }
+  [[nodiscard]] std::size_t rows() const { return rows_; }
+  [[nodiscard]] double sum() const { return sum_; }
+
+ private:
+  std::vector<VariableId> printed_;
+  std::size_t rows_ = 0;
+  double sum_ = 0.0;
+};
+
+void run(benchmark::State& state, const input::Deck& deck, PrintedRows* rows = nullptr) {
   std::size_t steps = 0;
   double end_s = 0.0;
   for (auto _ : state) {
-    const sim::FlightResult result = sim::fly(deck, nullptr);
+    const sim::FlightResult result = sim::fly(deck, rows);
     benchmark::DoNotOptimize(result.steps);
     if (result.end != sim::FlightEnd::final_event) state.SkipWithError("the deck did not reach its final event");
     steps = result.steps;
@@ -132,6 +152,17 @@ void BM_AscentDerivative(benchmark::State& state) { derivative(state, read(ascen
 void BM_AscentRun(benchmark::State& state) { run(state, read(ascent_text(), "delta3_ascent.deck")); }
 void BM_AscentToOrbitRun(benchmark::State& state) { run(state, read(ascent_to_orbit_text(), "delta3_ascent.deck")); }
 void BM_Ascent600sRun(benchmark::State& state) { run(state, read(ascent_600s_text(), "delta3_ascent.deck")); }
+void BM_Ascent600sRunRows(benchmark::State& state) {
+  const input::Deck deck = read(ascent_600s_text(), "delta3_ascent.deck");
+  std::vector<VariableId> printed;
+  for (const char* name : {"TIME", "ALTITO", "VELI", "VELR", "GAMMAI", "PITR", "ALPHA", "DYNP", "MACH", "WEIGHT", "WPROP",
+                           "THRUST", "ALTA", "ALTP", "INC", "VIDEAL", "TVLR", "DLR", "GLR", "DVLOSS"})
+    printed.push_back(*find_variable(name));
+  PrintedRows rows(std::move(printed));
+  run(state, deck, &rows);
+  benchmark::DoNotOptimize(rows.sum());
+  state.counters["rows_per_flight"] = static_cast<double>(rows.rows()) / static_cast<double>(state.iterations());
+}
 
 BENCHMARK(BM_Case6Derivative);
 BENCHMARK(BM_Case6Run)->Unit(benchmark::kMicrosecond);
@@ -139,5 +170,6 @@ BENCHMARK(BM_AscentDerivative);
 BENCHMARK(BM_AscentRun)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_AscentToOrbitRun)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Ascent600sRun)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Ascent600sRunRows)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
