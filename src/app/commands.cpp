@@ -11,6 +11,7 @@
 #include "openpost/core/text.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_reader.hpp"
+#include "openpost/sim/phase_check.hpp"
 #include "run_search.hpp"
 #include "run_trajectory.hpp"
 
@@ -18,10 +19,16 @@ namespace openpost::app {
 
 namespace {
 
-// Reads and validates the deck, printing every diagnostic and a count; nullopt on any error.
+// Reads and validates the deck, then the phases' models (sim/phase_check.hpp), printing every
+// diagnostic and a count; nullopt on any error.
 std::optional<input::Deck> read_and_report(const std::string& deck_path) {
   Diagnostics diagnostics;
   std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics);
+  if (deck) {
+    const Diagnostics models = sim::check_phase_models(*deck);
+    for (const Diagnostic& d : models.items()) diagnostics.add(d);
+    if (diagnostics.has_errors()) deck.reset();
+  }
   for (const Diagnostic& d : diagnostics.items()) fmt::print(stderr, "{}\n", format_diagnostic(d));
   const std::size_t errors = diagnostics.error_count();
   const std::size_t warnings = diagnostics.items().size() - errors;

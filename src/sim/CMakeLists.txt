@@ -11,6 +11,7 @@ openpost_add_domain(sim
     event_specs.cpp
     referenced_variables.cpp
     phase_stepper.cpp
+    phase_check.cpp
     # the propagation loop: phases, events, pseudo-aborts (manual Section VI)
     flight.cpp
   DEPENDS core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics input

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "fly_deck.hpp"
+#include "openpost/sim/phase_check.hpp"
 
 namespace openpost::sim {
 namespace {
@@ -245,3 +246,35 @@ $TABLE NAME = 'CD', ARGS = '{}', X = -90.0, 180.0, F = 1.0, 1.0 $END
 
 }  // namespace
 }  // namespace openpost::sim
+
+namespace openpost::sim::test {
+namespace {
+
+// `openpost check` finds the same before anything is flown (sim/phase_check.hpp): every phase of
+// the deck is set up in deck order; a table carried through three phases is one problem, at the
+// first; a drag table of a force is SIM_TABLE_READS_FORCES; a clean deck has none.
+TEST(PhaseModelCheck, AModelReadingALaterOutputIsADeckErrorReportedOnce) {
+  const auto checked = [](std::string_view argument) {
+    return check_phase_models(read_test_deck(fmt::format(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,
+  VELR = 0.0, WGTSG = 1000.0, SREF = 1.0, AERO = 'LIFTDRAG', CDT = 'CD', DT = 0.5, FESN = 3,
+$END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 5.0 $END
+$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 10.0 $END
+$TABLE NAME = 'CD', ARGS = '{}', X = -1.0e9, 1.0e9, F = 1.0, 1.0 $END
+)",
+                                                         argument)));
+  };
+  const Diagnostics late = checked("DVMAR");
+  ASSERT_EQ(late.items().size(), 1u);
+  EXPECT_EQ(late.items()[0].id, "SIM_MODEL_READS_LATE_OUTPUT");
+  EXPECT_NE(late.items()[0].message.find("phase of event 1"), std::string::npos) << late.items()[0].message;
+  EXPECT_EQ(late.items()[0].loc.line, 1u);  // the phase's $GENDAT
+  const Diagnostics force = checked("ASM");
+  ASSERT_EQ(force.items().size(), 1u);
+  EXPECT_EQ(force.items()[0].id, "SIM_TABLE_READS_FORCES");
+  EXPECT_TRUE(checked("MACH").items().empty());
+}
+
+}  // namespace
+}  // namespace openpost::sim::test
