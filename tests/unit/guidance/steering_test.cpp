@@ -71,3 +71,30 @@ TEST(RateSteering, BodyRatesAreTheirPolynomials) {
 
 }  // namespace
 }  // namespace openpost::guidance
+
+namespace openpost::guidance {
+namespace {
+
+// A channel held constant keeps its angle's cosine and sine (remember_constant_angles): the
+// attitude is bit for bit the one computed from the angles, and an angle other than the
+// remembered one (a law changed afterwards, a solved control) is computed afresh, not reused.
+TEST(AngularSteering, RememberedConstantAnglesGiveTheSameAttitudeBitForBit) {
+  const ReferenceFrames f = frames();
+  AngularSteering steering{.set = AngleSet::relative_euler, .channels = {}, .constant_angles = {}};
+  steering.channels[0] = PolynomialLaw{.argument = variable_id("TDURP"), .coefficients = {1.5707963267948966, 0, 0, 0}};
+  steering.channels[1] = PolynomialLaw{.argument = variable_id("TDURP"), .coefficients = {1.2, -0.01, 0, 0}};
+  steering.channels[2] = PolynomialLaw{.argument = variable_id("TDURP"), .coefficients = {0.3, 0, 0, 0}};
+  remember_constant_angles(steering);
+  ASSERT_TRUE(steering.constant_angles[0].has_value());
+  EXPECT_FALSE(steering.constant_angles[1].has_value());  // a pitch-over is not constant
+  ASSERT_TRUE(steering.constant_angles[2].has_value());
+  for (const std::array<double, 3> angles : {std::array<double, 3>{1.5707963267948966, 1.1, 0.3},
+                                             std::array<double, 3>{1.0, 1.1, -0.3}}) {
+    const Mat3 remembered = attitude_C_BI(steering, angles, f);
+    const Mat3 computed = attitude_C_BI(AngleSet::relative_euler, angles, f);
+    for (Eigen::Index i = 0; i < 9; ++i) EXPECT_EQ(remembered(i), computed(i)) << i;
+  }
+}
+
+}  // namespace
+}  // namespace openpost::guidance
