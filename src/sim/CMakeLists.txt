@@ -14,5 +14,7 @@ openpost_add_domain(sim
     phase_check.cpp
     # the propagation loop: phases, events, pseudo-aborts (manual Section VI)
     flight.cpp
+    resume_point.cpp
+    print_columns.cpp
   DEPENDS core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics input
   LIBS fmt::fmt)

@@ -582,36 +582,4 @@ FlightResult resume(const FlightCheckpoint& from, const input::Deck& deck, Traje
   return from.snapshot().resume(deck, observer, options);
 }
 
-const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoints, const input::Deck& deck,
-                                     double event_number, input::InputId input) {
-  using input::input_id;
-  constexpr std::array kCriterionInputs = {input_id("VALUE"), input_id("CRTOL"), input_id("REPVAL"),
-                                           input_id("REPINC"), input_id("REPNUM")};
-  double at = event_number;
-  if (std::ranges::find(kCriterionInputs, input) != kCriterionInputs.end()) {
-    // The primary event before it by number: from its occurrence the event is watched.
-    const input::Phase* primary = nullptr;
-    for (const input::Phase& phase : deck.phases)
-      if (phase.event_number < event_number && phase.event_type == input::EventType::primary) primary = &phase;
-    if (primary == nullptr || primary == &deck.phases.front()) return nullptr;
-    at = primary->event_number;
-  }
-  for (const FlightCheckpoint& c : checkpoints) {
-    const std::vector<double>& numbers = c.event_numbers();
-    if (std::find(numbers.begin(), numbers.end(), at) != numbers.end()) return &c;
-  }
-  return nullptr;
-}
-
-std::vector<VariableId> print_columns(const input::Deck& deck) {
-  std::vector<VariableId> columns;
-  constexpr input::InputId kPrint = input::input_id("PRNT");
-  for (const input::Phase& phase : deck.phases)
-    if (const input::InputValue* list = phase.inputs.find(kPrint))
-      for (std::size_t e = 1; e <= list->elements.size(); ++e)
-        if (const std::optional<VariableId> v = phase.inputs.variable(kPrint, e))
-          if (std::find(columns.begin(), columns.end(), *v) == columns.end()) columns.push_back(*v);
-  return columns;
-}
-
 }  // namespace openpost::sim
