@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cctype>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,12 +15,16 @@
 namespace openpost::sim {
 namespace {
 
-// The message without its phase ("event 3" read as "event"): a table carried through every phase
-// is one problem, reported at the first phase that has it.
+// The message without its phase ("event 3" read as "event"; "event 30" left alone in the phase
+// of event 3): a table carried through every phase is one problem, reported at the first phase
+// that has it.
 std::string without_phase(std::string message, const input::Phase& phase) {
   const std::string event = "event " + messages::number_text(phase.event_number);
-  for (std::size_t at = message.find(event); at != std::string::npos; at = message.find(event, at))
-    message.replace(at, event.size(), "event");
+  const auto continues_number = [&](std::size_t end) {
+    return end < message.size() && (std::isdigit(static_cast<unsigned char>(message[end])) || message[end] == '.');
+  };
+  for (std::size_t at = message.find(event); at != std::string::npos; at = message.find(event, at + 1))
+    if (!continues_number(at + event.size())) message.replace(at, event.size(), "event");
   return message;
 }
 
