@@ -17,17 +17,21 @@
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/input/deck_reader.hpp"
+#include "openpost/scenario/flight_settings.hpp"
 #include "openpost/sim/flight.hpp"
 
 namespace {
 
 using namespace openpost;
 
-input::Deck read(const std::string& text) {
+// The deck's flight settings: the phases are built once, outside the timed flights.
+sim::FlightSettings read(const std::string& text) {
   Diagnostics out;
   std::optional<input::Deck> deck = input::read_deck_text(text, "propagators.deck", out);
   if (!deck) throw std::runtime_error("the benchmark deck does not read");
-  return std::move(*deck);
+  std::optional<sim::FlightSettings> settings = scenario::flight_settings(*deck, out);
+  if (!settings) throw std::runtime_error("the benchmark deck has a deck error");
+  return std::move(*settings);
 }
 
 std::string j2_day(const std::string& integration) {
@@ -69,10 +73,10 @@ const Vec3& reference(const std::string& text) {
 }
 
 void run(benchmark::State& state, const std::string& text, const Vec3& reference_position) {
-  const input::Deck deck = read(text);
+  const sim::FlightSettings settings = read(text);
   sim::FlightResult result;
   for (auto _ : state) {
-    result = sim::fly(deck, nullptr);
+    result = sim::fly(settings, nullptr);
     benchmark::DoNotOptimize(result.steps);
   }
   if (result.end != sim::FlightEnd::final_event) return state.SkipWithError(result.reason.c_str());

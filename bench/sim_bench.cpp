@@ -25,6 +25,7 @@
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/input/deck_reader.hpp"
+#include "openpost/scenario/flight_settings.hpp"
 #include "openpost/sim/first_phase.hpp"
 #include "openpost/sim/flight.hpp"
 
@@ -76,13 +77,21 @@ struct States : sim::TrajectoryObserver {
   std::vector<std::vector<double>> states;
 };
 
+// The deck's flight settings (its phases built and checked), as `openpost run` forms them.
+std::optional<sim::FlightSettings> settings_of(const input::Deck& deck) {
+  Diagnostics problems;
+  return scenario::flight_settings(deck, problems);
+}
+
 void derivative(benchmark::State& state, const input::Deck& deck, double first_phase_end_s) {
+  const std::optional<sim::FlightSettings> settings = settings_of(deck);
+  if (!settings) return state.SkipWithError("the deck has a deck error");
   Diagnostic why;
-  const std::optional<sim::FirstPhase> phase = sim::first_phase(deck, &why);
+  const std::optional<sim::FirstPhase> phase = sim::first_phase(*settings, &why);
   if (!phase) return state.SkipWithError(why.message.c_str());
   States along(phase->state.size());
   along.end_s = first_phase_end_s;
-  (void)sim::fly(deck, &along);
+  (void)sim::fly(*settings, &along);
   if (along.states.empty()) return state.SkipWithError("no state along the first phase");
   std::vector<double> dxdt(phase->state.size());
   VariableValues values;
@@ -135,7 +144,10 @@ void run(benchmark::State& state, const input::Deck& deck, PrintedRows* rows = n
   std::size_t steps = 0;
   double end_s = 0.0;
   for (auto _ : state) {
-    const sim::FlightResult result = sim::fly(deck, rows);
+    // As before the flight took settings: every phase built, then flown (openpost run's work).
+    const std::optional<sim::FlightSettings> settings = settings_of(deck);
+    if (!settings) return state.SkipWithError("the deck has a deck error");
+    const sim::FlightResult result = sim::fly(*settings, rows);
     benchmark::DoNotOptimize(result.steps);
     if (result.end != sim::FlightEnd::final_event) state.SkipWithError("the deck did not reach its final event");
     steps = result.steps;

@@ -14,12 +14,13 @@ set(OPENPOST_DOMAIN_GRAPH
   "orbit: core math"
   "auxiliary: core math planet events orbit"
   "dynamics: core math planet atmosphere vehicle guidance orbit auxiliary"
-  "sim: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics input"
-  "optimize: core math events sim input"
-  "montecarlo: core math sim"
+  "sim: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics"
   "input: core math integrators planet atmosphere vehicle guidance auxiliary"
+  "scenario: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics sim input"
+  "optimize: core math events sim input scenario"
+  "montecarlo: core math sim"
   "output: core math"
-  "app: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics sim optimize montecarlo input output"
+  "app: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics sim scenario optimize montecarlo input output"
 )
 
 # Allowed direct dependencies of DOMAIN, into OUT_VAR.

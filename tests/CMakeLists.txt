@@ -9,11 +9,15 @@ add_library(openpost_test_pch OBJECT support/precompiled_header_anchor.cpp)
 target_link_libraries(openpost_test_pch PRIVATE openpost_core openpost_warnings GTest::gtest GTest::gmock)
 openpost_precompile(openpost_test_pch <gtest/gtest.h>)
 
-# openpost_add_unit_tests(<domain> <sources...>): one GoogleTest program per domain.
+# openpost_add_unit_tests(<domain> [LINK <libraries...> SOURCES] <sources...>): one GoogleTest program per
+# domain; LINK names the libraries of the domains above it that its tests also use (linked first:
+# GNU ld with fat LTO objects loads an archive member twice when a library it depends on comes
+# after it and before its second mention).
 function(openpost_add_unit_tests domain)
+  cmake_parse_arguments(ARG "" "" "LINK;SOURCES" ${ARGN})
   set(target openpost_${domain}_tests)
-  add_executable(${target} ${ARGN})
-  target_link_libraries(${target} PRIVATE openpost_${domain} openpost_warnings GTest::gtest_main GTest::gmock)
+  add_executable(${target} ${ARG_SOURCES} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${target} PRIVATE ${ARG_LINK} openpost_${domain} openpost_warnings GTest::gtest_main GTest::gmock)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
   get_property(openmp_domains GLOBAL PROPERTY OPENPOST_OPENMP_DOMAINS)
   if(domain IN_LIST openmp_domains)

@@ -7,7 +7,7 @@ add_executable(openpost
   run_trajectory.cpp
   run_search.cpp)
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_optimize openpost_output openpost_warnings
+target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize openpost_output openpost_warnings
                       CLI11::CLI11 fmt::fmt)
 openpost_link_mode(openpost WHOLE_PROGRAM)
 
@@ -17,7 +17,7 @@ add_executable(openpost_docgen
   docgen.cpp
   reference_docs.cpp)
 target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_integrators
-                      openpost_vehicle openpost_orbit openpost_dynamics openpost_events openpost_sim openpost_input
+                      openpost_vehicle openpost_orbit openpost_dynamics openpost_events openpost_sim openpost_scenario openpost_input
                       openpost_warnings fmt::fmt)
 openpost_link_mode(openpost_docgen PLAIN)
 add_custom_target(docs

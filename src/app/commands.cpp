@@ -11,7 +11,7 @@
 #include "openpost/core/text.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_reader.hpp"
-#include "openpost/sim/phase_check.hpp"
+#include "openpost/scenario/flight_settings.hpp"
 #include "run_search.hpp"
 #include "run_trajectory.hpp"
 
@@ -19,16 +19,20 @@ namespace openpost::app {
 
 namespace {
 
-// Reads and validates the deck, then the phases' models (sim/phase_check.hpp), printing every
-// diagnostic and a count; nullopt on any error.
-std::optional<input::Deck> read_and_report(const std::string& deck_path) {
+struct CheckedDeck {
+  input::Deck deck;
+  sim::FlightSettings flight;
+};
+
+// Reads and validates the deck, then forms its flight settings (every phase its events can start:
+// scenario/flight_settings.hpp), printing every diagnostic and a count; nullopt on any error.
+std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
   Diagnostics diagnostics;
-  std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics);
-  if (deck) {
-    const Diagnostics models = sim::check_phase_models(*deck);
-    for (const Diagnostic& d : models.items()) diagnostics.add(d);
-    if (diagnostics.has_errors()) deck.reset();
-  }
+  std::optional<CheckedDeck> checked;
+  if (std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics))
+    if (std::optional<sim::FlightSettings> flight = scenario::flight_settings(*deck, diagnostics);
+        flight && !diagnostics.has_errors())
+      checked = CheckedDeck{std::move(*deck), std::move(*flight)};
   for (const Diagnostic& d : diagnostics.items()) fmt::print(stderr, "{}\n", format_diagnostic(d));
   const std::size_t errors = diagnostics.error_count();
   const std::size_t warnings = diagnostics.items().size() - errors;
@@ -37,17 +41,18 @@ std::optional<input::Deck> read_and_report(const std::string& deck_path) {
                warnings);
   else if (warnings > 0)
     fmt::print(stderr, "{}: {} warning(s).\n", deck_path, warnings);
-  return deck;
+  return checked;
 }
 
 }  // namespace
 
 int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads) {
-  const std::optional<input::Deck> deck = read_and_report(deck_path);
-  if (!deck) return kExitDeckError;
+  const std::optional<CheckedDeck> checked = read_and_report(deck_path);
+  if (!checked) return kExitDeckError;
   try {
     const std::filesystem::path dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
-    return deck->search ? run_search(*deck, dir, threads) : run_trajectory(*deck, dir);
+    return checked->deck.search ? run_search(checked->deck, dir, threads)
+                                : run_trajectory(checked->deck, checked->flight, dir);
   } catch (const std::exception& e) {  // an output that cannot be written
     fmt::print(stderr, "openpost run: {}\n", e.what());
     return kExitAborted;
@@ -55,9 +60,9 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
 }
 
 int check_command(const std::string& deck_path) {
-  const std::optional<input::Deck> deck = read_and_report(deck_path);
-  if (!deck) return kExitDeckError;
-  fmt::print("{}", summarize(*deck));
+  const std::optional<CheckedDeck> checked = read_and_report(deck_path);
+  if (!checked) return kExitDeckError;
+  fmt::print("{}", summarize(checked->deck));
   return kExitDone;
 }
 

@@ -18,6 +18,7 @@
 #include "openpost/math/messages.hpp"
 #include "openpost/orbit/messages.hpp"
 #include "openpost/planet/messages.hpp"
+#include "openpost/scenario/messages.hpp"
 #include "openpost/sim/messages.hpp"
 #include "openpost/guidance/acceleration_steering_messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
@@ -175,6 +176,7 @@ std::string messages_markdown() {
   section("Initial state", dynamics::messages::initial_state_messages);
   section("Equations of motion", dynamics::messages::all_messages);
   section("Events", events::messages::all_messages);
+  section("Flight settings of a deck", scenario::messages::all_messages);
   section("Simulation", sim::messages::all_messages);
   section("Steering", sim::messages::all_steering_messages);
   section("Steering solution", guidance::messages::all_steering_solution_messages);

@@ -16,6 +16,9 @@
 #include "openpost/optimize/trajectory_model.hpp"
 #include "openpost/output/atomic_file.hpp"
 #include "openpost/output/iterations_csv.hpp"
+#include "openpost/scenario/flight_settings.hpp"
+#include "openpost/sim/messages.hpp"
+#include "commands.hpp"
 #include "run_trajectory.hpp"
 
 namespace openpost::app {
@@ -185,7 +188,16 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   for (const input::SearchDependent& c : definition.constraints) targets.push_back(c.target_si);
   for (std::size_t k = 0; decomposed && k < result.u.size(); ++k)
     if (decomposed->is_target(k)) targets[decomposed->source(k)] = result.u[k];
-  return run_trajectory(trajectories.deck_at(u), out_dir, search_record(definition, result, u, values, targets));
+  // The final trajectory: its settings formed as every trial's were (a failure there is the
+  // search's last evaluation's, which reported it).
+  const input::Deck final_deck = trajectories.deck_at(u);
+  Diagnostics problems;
+  const std::optional<sim::FlightSettings> flight = scenario::flight_settings(final_deck, problems);
+  if (!flight) {
+    fmt::print(stderr, "the final trajectory cannot be set up: {}\n", sim::messages::first_error_text(problems));
+    return kExitAborted;
+  }
+  return run_trajectory(final_deck, *flight, out_dir, search_record(definition, result, u, values, targets));
 }
 
 }  // namespace openpost::app

@@ -13,6 +13,7 @@
 #include "openpost/output/columns.hpp"
 #include "openpost/output/run_summary.hpp"
 #include "openpost/output/trajectory_csv.hpp"
+#include "openpost/scenario/flight_settings.hpp"
 #include "openpost/sim/flight.hpp"
 
 namespace openpost::app {
@@ -20,7 +21,7 @@ namespace {
 
 // The print list, or, when no phase gives one, the state an analyst looks at first.
 std::vector<VariableId> printed_variables(const input::Deck& deck) {
-  std::vector<VariableId> variables = sim::print_columns(deck);
+  std::vector<VariableId> variables = scenario::print_columns(deck);
   if (variables.empty())
     for (const char* name : {"TIME", "ALTITO", "GDLAT", "LONG", "VELI", "VELR", "GAMMAR", "AZVELR"})
       variables.push_back(*find_variable(name));
@@ -87,7 +88,7 @@ std::filesystem::path default_output_dir(const std::filesystem::path& deck_path)
   return dir.replace_extension();
 }
 
-int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir,
+int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const std::filesystem::path& out_dir,
                    const std::optional<output::SearchRecord>& search) {
   std::vector<output::Column> columns;
   for (VariableId v : printed_variables(deck)) columns.push_back(column_of(deck, v));
@@ -102,7 +103,7 @@ int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir
     last_report = now;
     fmt::print(stderr, "  ... t = {:.3f} s, in the phase of event {}\n", time_s, phase_event);
   };
-  const sim::FlightResult result = sim::fly(deck, &rows, options);
+  const sim::FlightResult result = sim::fly(flight, &rows, options);
   rows.commit();
   output::RunSummary summary = summary_of(deck, result, columns);
   summary.search = search;

@@ -7,13 +7,14 @@
 
 #include "openpost/input/deck.hpp"
 #include "openpost/output/run_summary.hpp"
+#include "openpost/sim/flight_settings.hpp"
 
 namespace openpost::app {
 
 // The exit status: 0 the final event occurred, 4 the trajectory was aborted (a pseudo-abort or a
 // failure; the outputs hold everything up to it, and why). After a search, `search` is its
 // outcome for summary.json, whose status is then not_converged unless it converged (exit 3).
-int run_trajectory(const input::Deck& deck, const std::filesystem::path& out_dir,
+int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const std::filesystem::path& out_dir,
                    const std::optional<output::SearchRecord>& search = std::nullopt);
 
 // The default output folder: the deck's path without its extension ("cases/drop.deck" -> "cases/drop").

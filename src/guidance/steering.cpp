@@ -70,4 +70,13 @@ Vec3 commanded_angle_rates(const RateSteering& steering, const VariableValues& v
   return polynomials_at(steering.angle_rates, values);
 }
 
+std::array<VariableId, 3> angle_variables(AngleSet set) {
+  switch (set) {
+    case AngleSet::aerodynamic: return {variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
+    case AngleSet::inertial_euler: return {variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
+    case AngleSet::relative_euler: return {variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
+  }
+  return {};
+}
+
 }  // namespace openpost::guidance

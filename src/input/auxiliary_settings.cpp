@@ -21,9 +21,9 @@ const SourceLoc& loc_in(const Phase& phase, InputId id) {
 
 }  // namespace
 
-RangeReferenceSettings range_reference_settings(const Deck& deck) {
+auxiliary::RangeReferenceSettings range_reference_settings(const Deck& deck) {
   const InputSet& first = deck.phases.front().inputs;
-  RangeReferenceSettings settings;
+  auxiliary::RangeReferenceSettings settings;
   settings.event_number = first.real(input_id("RNGEVT")).value_or(deck.phases.front().event_number);
   if (first.text(input_id("RNGREF")).value_or("PLANET") == "INERTIAL")
     settings.frame = auxiliary::RangeReferenceFrame::inertial;

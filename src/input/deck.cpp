@@ -97,6 +97,19 @@ Dimension InputSet::dimension_of(InputId id, std::size_t element) const {
   return Dimension::dimensionless;
 }
 
+bool InputSet::same_as(const InputSet& other) const {
+  if (set_here_ != other.set_here_) return false;
+  for (std::size_t i = 0; i < values_.size(); ++i) {
+    const InputValue* a = values_[i].get();
+    const InputValue* b = other.values_[i].get();
+    if (a == b) continue;
+    if (!a || !b || a->elements != b->elements || a->loc.file != b->loc.file || a->loc.line != b->loc.line ||
+        a->loc.column != b->loc.column)
+      return false;
+  }
+  return true;
+}
+
 void InputSet::set(InputId id, InputValue value) {
   values_[index(id)] = std::make_shared<const InputValue>(std::move(value));
   set_here_[index(id)] = true;

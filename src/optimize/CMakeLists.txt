@@ -13,5 +13,5 @@ openpost_add_domain(optimize
     search.cpp
     trajectory_model.cpp
     decomposition.cpp
-  DEPENDS core math events sim input
+  DEPENDS core math events sim input scenario
   LIBS NLopt::nlopt OpenMP::OpenMP_CXX fmt::fmt)

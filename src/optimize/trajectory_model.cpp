@@ -8,6 +8,8 @@
 #include <utility>
 
 #include "openpost/events/criterion_tolerance.hpp"
+#include "openpost/scenario/flight_settings.hpp"
+#include "openpost/sim/messages.hpp"
 
 namespace openpost::optimize {
 namespace {
@@ -23,15 +25,28 @@ std::optional<double> at_event(const sim::FlightResult& result, double event, Va
   return std::nullopt;
 }
 
-// A trajectory's deck and its checkpoints, from which its perturbed neighbours fly on (the
-// checkpoints' phases refer to the deck they were built from, so it is kept with them).
+// A trajectory's deck, its settings and its checkpoints, from which its perturbed neighbours fly on.
 class FlightMemo final : public EvaluationMemo {
  public:
-  FlightMemo(std::shared_ptr<const input::Deck> flown, std::vector<sim::FlightCheckpoint> kept)
-      : deck(std::move(flown)), checkpoints(std::move(kept)) {}
+  FlightMemo(std::shared_ptr<const input::Deck> flown, std::shared_ptr<const sim::FlightSettings> settings_flown,
+             std::vector<sim::FlightCheckpoint> kept)
+      : deck(std::move(flown)), settings(std::move(settings_flown)), checkpoints(std::move(kept)) {}
   std::shared_ptr<const input::Deck> deck;
+  std::shared_ptr<const sim::FlightSettings> settings;
   std::vector<sim::FlightCheckpoint> checkpoints;
 };
+
+// The flight settings of a trial deck; nothing, with the reason in `failure`, when a trial value
+// makes it a deck error (a table, a mass or a law it cannot have).
+std::shared_ptr<const sim::FlightSettings> settings_of(const input::Deck& deck, std::optional<std::string>& failure) {
+  Diagnostics problems;
+  std::optional<sim::FlightSettings> settings = scenario::flight_settings(deck, problems);
+  if (!settings) {
+    failure = fmt::format("the trajectory cannot be set up: {}", sim::messages::first_error_text(problems));
+    return nullptr;
+  }
+  return std::make_shared<const sim::FlightSettings>(std::move(*settings));
+}
 
 std::size_t steps_of(const sim::FlightResult& r) { return r.steps + r.trial_steps; }
 
@@ -45,7 +60,9 @@ ConstraintKind kind_of(int type) {
 
 TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition, PerturbedFlights perturbed)
     : deck_(deck), definition_(std::move(definition)), perturbed_(perturbed) {
-  const sim::FlightResult nominal = sim::fly(deck_, nullptr);
+  std::optional<std::string> failure;
+  const std::shared_ptr<const sim::FlightSettings> settings = settings_of(deck_, failure);
+  const sim::FlightResult nominal = settings ? sim::fly(*settings, nullptr) : sim::FlightResult{};
   max_steps_per_phase_ = std::max<std::size_t>(10'000, 10 * (nominal.steps + nominal.trial_steps));
 }
 
@@ -62,26 +79,34 @@ Evaluation TrajectoryModel::evaluate(std::span<const double> u) const {
   sim::FlightOptions options;
   options.max_steps_per_phase = max_steps_per_phase_;
   auto deck = std::make_shared<const input::Deck>(deck_at(u));
+  Evaluation e;
+  std::shared_ptr<const sim::FlightSettings> settings = settings_of(*deck, e.failure);
+  if (!settings) return e;
   std::vector<sim::FlightCheckpoint> checkpoints;
   if (perturbed_ == PerturbedFlights::resumed) options.checkpoints = &checkpoints;
-  const sim::FlightResult result = sim::fly(*deck, nullptr, options);
-  Evaluation e = evaluation_of(result);
+  const sim::FlightResult result = sim::fly(*settings, nullptr, options);
+  e = evaluation_of(result);
   e.work = steps_of(result);
   if (!e.failure && perturbed_ == PerturbedFlights::resumed)
-    e.memo = std::make_shared<const FlightMemo>(std::move(deck), std::move(checkpoints));
+    e.memo = std::make_shared<const FlightMemo>(std::move(deck), std::move(settings), std::move(checkpoints));
   return e;
 }
 
 Evaluation TrajectoryModel::evaluate_near(std::span<const double> u, std::size_t changed, const Evaluation& base) const {
   const auto* memo = dynamic_cast<const FlightMemo*>(base.memo.get());
   const input::SearchIndependent& v = definition_.independents.at(changed);
-  const sim::FlightCheckpoint* from =
-      memo ? sim::resume_point(memo->checkpoints, *memo->deck, v.event, v.input) : nullptr;
+  Evaluation e;
+  const std::shared_ptr<const sim::FlightSettings> settings = settings_of(deck_at(u), e.failure);
+  if (!settings) return e;
+  // A checkpoint's phases are those of the memo's settings: resumed only with settings alike.
+  const sim::FlightCheckpoint* from = memo && memo->settings->same_structure(*settings)
+                                          ? scenario::resume_point(memo->checkpoints, *memo->deck, v.event, v.input)
+                                          : nullptr;
   sim::FlightOptions options;
   options.max_steps_per_phase = max_steps_per_phase_;
-  const input::Deck deck = deck_at(u);
-  const sim::FlightResult result = from ? sim::resume(*from, deck, nullptr, options) : sim::fly(deck, nullptr, options);
-  Evaluation e = evaluation_of(result);
+  const sim::FlightResult result =
+      from ? sim::resume(*from, *settings, nullptr, options) : sim::fly(*settings, nullptr, options);
+  e = evaluation_of(result);
   e.work = steps_of(result) - (from ? from->steps() : 0);
   return e;
 }

@@ -1,20 +1,13 @@
 openpost_add_domain(sim
   SOURCES
-    # one phase's models and settings from the deck (STYLE.md P2)
-    phase_setup.cpp
-    steering_setup.cpp
-    acceleration_steering_setup.cpp
-    trim_setup.cpp
-    event_vehicle.cpp
+    # the typed settings of a flight (STYLE.md P2)
+    flight_settings.cpp
+    # a phase's start: the first phase, the steering's carried terms, what an event does to the vehicle
     first_phase_setup.cpp
-    initial_conditions.cpp
-    event_specs.cpp
-    referenced_variables.cpp
+    steering_start.cpp
+    event_vehicle.cpp
     phase_stepper.cpp
-    phase_check.cpp
     # the propagation loop: phases, events, pseudo-aborts (manual Section VI)
     flight.cpp
-    resume_point.cpp
-    print_columns.cpp
-  DEPENDS core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics input
+  DEPENDS core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics
   LIBS fmt::fmt)

@@ -10,7 +10,6 @@
 #include <fmt/format.h>
 #include <variant>
 
-#include "event_specs.hpp"
 #include "event_vehicle.hpp"
 #include "first_phase_setup.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
@@ -19,13 +18,10 @@
 #include "openpost/events/criterion_tolerance.hpp"
 #include "openpost/events/event_schedule.hpp"
 #include "openpost/events/locate_failure.hpp"
-#include "openpost/input/auxiliary_settings.hpp"
-#include "openpost/input/schema.hpp"
 #include "openpost/integrators/kepler_step.hpp"
 #include "openpost/sim/messages.hpp"
-#include "phase_setup.hpp"
 #include "phase_stepper.hpp"
-#include "referenced_variables.hpp"
+#include "steering_start.hpp"
 
 namespace openpost::sim {
 namespace detail {
@@ -56,6 +52,7 @@ struct PhaseSystem {
 
 // A pseudo-abort (manual p. VI-1): MAXTIM, ALTMAX, ALTMIN, watched like an event.
 struct AbortLimit {
+  PseudoAbort kind;
   std::string_view input;
   VariableId variable;
   double limit;
@@ -72,28 +69,33 @@ struct Watch {
   std::size_t abort = 0;             // index into the abort limits
 };
 
-using messages::first_error_text;
 using messages::number_text;
+
+// The events as the schedule watches them.
+std::vector<events::EventSpec> event_specs(const FlightSettings& settings) {
+  std::vector<events::EventSpec> specs;
+  for (const EventSettings& e : settings.events) specs.push_back(e.spec);
+  return specs;
+}
 
 class Flight {
  public:
-  Flight(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options)
-      : deck_(&deck), observer_(observer), options_(options) {}
+  Flight(const FlightSettings& settings, TrajectoryObserver* observer, const FlightOptions& options)
+      : settings_(&settings), observer_(observer), options_(options) {}
 
   FlightResult run() {
     return fly_on([this] { return start(); });
   }
 
-  // From a copy of a flight at a checkpoint, with another deck: the events' criteria are that
-  // deck's, and the events about to occur start their phases from it.
-  FlightResult resume(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options,
+  // From a copy of a flight at a checkpoint, with other settings of the same structure: the
+  // events' criteria are theirs, and the events about to occur start their phases from them.
+  FlightResult resume(const FlightSettings& settings, TrajectoryObserver* observer, const FlightOptions& options,
                       std::vector<std::size_t> pending) {
-    deck_ = &deck;
+    settings_ = &settings;
     observer_ = observer;
     options_ = options;
     return fly_on([&] {
-      schedule_->retarget(event_specs(*deck_));
-      referenced_ = referenced_variables(*deck_);
+      schedule_->retarget(event_specs(*settings_));
       return occur(std::move(pending));
     });
   }
@@ -107,7 +109,8 @@ class Flight {
         while (step()) {
         }
     } catch (const DiagnosticError& e) {
-      fail(make_diagnostic(messages::step_failed, number_text(active_.event_number), t_, e.diagnostic().message));
+      fail(make_diagnostic(messages::step_failed, number_text(setup_ ? setup_->event_number : 1.0), t_,
+                           e.diagnostic().message));
     }
     // A failed trajectory's last row is its last good state, where the failing step began (the
     // failed step left a trial's values: they are computed again there).
@@ -125,17 +128,15 @@ class Flight {
 
   // Event 1: the first phase, the initial state, and the events that start being watched.
   bool start() {
-    active_ = deck_->phases.front();
-    referenced_ = referenced_variables(*deck_);
-    std::variant<StartedPhase, Diagnostic> started_phase = start_first_phase(*deck_, referenced_);
+    std::variant<StartedPhase, Diagnostic> started_phase = start_first_phase(*settings_);
     if (Diagnostic* problem = std::get_if<Diagnostic>(&started_phase)) return fail(std::move(*problem));
     StartedPhase& first = std::get<StartedPhase>(started_phase);
     setup_ = std::move(first.setup);
     x_ = std::move(first.state);
     range_origin_ = setup_->model.auxiliary.range;
-    range_reference_ = input::range_reference_settings(*deck_);
+    active_phase_ = 0;
     t_ = 0.0;
-    schedule_.emplace(event_specs(*deck_), deck_->phases.front().inputs.real(input::input_id("FESN")).value_or(0.0));
+    schedule_.emplace(event_specs(*settings_), settings_->final_event_number);
     begin_phase_run();
     take_range_reference(0);
     record_event(0);
@@ -149,10 +150,10 @@ class Flight {
   bool step() {
     if (schedule_->finished()) return false;
     if (++phase_steps_ > options_.max_steps_per_phase)
-      return fail(make_diagnostic(messages::too_many_steps, number_text(active_.event_number), t_,
+      return fail(make_diagnostic(messages::too_many_steps, number_text(setup_->event_number), t_,
                                   options_.max_steps_per_phase));
     if (watches_.empty())
-      return fail(make_diagnostic(messages::no_event_left, number_text(active_.event_number), t_,
+      return fail(make_diagnostic(messages::no_event_left, number_text(setup_->event_number), t_,
                                   number_text(schedule_->spec(schedule_->final_index()).number)));
     double dt = setup_->step_s;
     // Eq. VI-35: the time the osculating conic takes to advance the true anomaly by DTRUAN (it
@@ -176,7 +177,7 @@ class Flight {
     ++result_.steps;
     t_ = t0 + dt;
     if (options_.progress && result_.steps % options_.progress_every_steps == 0)
-      options_.progress(t_, active_.event_number);
+      options_.progress(t_, setup_->event_number);
 
     // The watches this step brackets; the earliest is located first (Eq. VI-1).
     std::optional<double> t_hit;
@@ -244,14 +245,14 @@ class Flight {
     const integrators::StepResult r = adams.step_to_root(system, criteria, directions_, t0, std::span<double>(x_), dt, root);
     if (!r.ok()) {
       const Diagnostic cause = error ? *error : adams.failure_diagnostic(r, t0, dt);
-      return fail(make_diagnostic(messages::step_failed, number_text(active_.event_number), t0, cause.message));
+      return fail(make_diagnostic(messages::step_failed, number_text(setup_->event_number), t0, cause.message));
     }
     ++result_.steps;
     t_ = root.found ? root.t : t0 + dt;
     // Every variable at the step's end (CVODE's last evaluation is inside its last internal step).
     evaluate_watched(t_, x_, values_);
     if (options_.progress && result_.steps % options_.progress_every_steps == 0)
-      options_.progress(t_, active_.event_number);
+      options_.progress(t_, setup_->event_number);
     if (!root.found) {
       if (lands_on_print) print_row();
       return true;
@@ -293,11 +294,11 @@ class Flight {
     if (failed) return std::nullopt;
     if (found.ok()) return found.t;
     if (watch.event)
-      fail(events::locate_failure_diagnostic(found, schedule_->spec(*watch.event), watch.target, active_.event_number,
-                                             deck_->units));
+      fail(events::locate_failure_diagnostic(found, schedule_->spec(*watch.event), watch.target, setup_->event_number,
+                                             settings_->units));
     else
       fail(make_diagnostic(messages::abort_not_located, abort_limits_[watch.abort].input,
-                           variable_info(watch.variable).name, watch.target, number_text(active_.event_number), t0, t1,
+                           variable_info(watch.variable).name, watch.target, number_text(setup_->event_number), t0, t1,
                            found.evaluations));
     return std::nullopt;
   }
@@ -314,7 +315,7 @@ class Flight {
     if (!r.ok()) {
       const Diagnostic cause =
           error ? *error : std::visit([&](const auto& s) { return s.failure_diagnostic(r, t, dt); }, *stepper_);
-      return fail(make_diagnostic(messages::step_failed, number_text(active_.event_number), t, cause.message));
+      return fail(make_diagnostic(messages::step_failed, number_text(setup_->event_number), t, cause.message));
     }
     if (watched_auxiliary_.any()) dynamics::evaluate_auxiliary(setup_->model, x, values, watched_auxiliary_);
     return true;
@@ -353,29 +354,30 @@ class Flight {
     return met.empty() ? true : occur(std::move(met));
   }
 
-  // The phase of event `index`: its group's inputs over those in force (the carry-over rule).
+  // The phase event `index` starts over the phase in force (the settings' transition), after what
+  // the event does to the vehicle.
   bool start_phase(std::size_t index) {
-    const input::Phase& group = deck_->phases.at(index);
-    input::Phase next{.event_number = group.event_number, .event_type = group.event_type, .inputs = group.own_inputs,
-                      .own_inputs = group.own_inputs, .loc = group.loc};
-    next.inputs.carry(active_.inputs);
-    Diagnostics problems;
-    std::optional<PhaseSetup> setup = build_phase(*deck_, next, t_, range_origin_, referenced_, problems);
-    if (!setup)
-      return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, first_error_text(problems)));
-    const MassChange mass = apply_event_mass(*deck_, group, next.inputs, active_.inputs, values_, result_.events, x_);
-    setup->model.jettisoned_at_event_N = mass.jettisoned_N;
+    const EventSettings& event = settings_->events.at(index);
+    const PhaseTransition* transition = settings_->transition(active_phase_, index);
+    if (!transition)
+      return fail(make_diagnostic(messages::no_transition, number_text(setup_->event_number), t_,
+                                  number_text(event.spec.number)));
+    PhaseSettings next = settings_->phases.at(transition->to);
+    next.model.phase_start_time_s = t_;
+    next.model.auxiliary.range = range_origin_;
+    next.model.C_LI = launch_frame(settings_->launch_frame, next.model.spheroid, range_origin_.initial_position_E_m);
+    const MassChange mass = apply_event_mass(transition->mass, event, values_, result_.events, x_);
+    next.model.jettisoned_at_event_N = mass.jettisoned_N;
     // The steering carries the attitude at the event (the values of the phase it ends).
-    if (const std::optional<Diagnostic> problem = start_steering(*deck_, setup->steering_start, setup->model,
-                                                                 group.event_number, range_origin_.initial_position_E_m, &values_,
-                                                                 t_, x_))
-      return fail(make_diagnostic(messages::phase_not_built, number_text(group.event_number), t_, problem->message));
+    if (const std::optional<Diagnostic> problem =
+            start_steering(next.steering_start, next.model, event.spec.number, &values_, t_, x_))
+      return fail(make_diagnostic(messages::phase_not_built, number_text(event.spec.number), t_, problem->message));
     // The impulse is along the new phase's thrust direction.
-    const ImpulseChange impulse = apply_event_impulse(group, setup->model, t_, x_);
-    setup->model.impulse_at_event_m_s = impulse.delta_v_m_s;
-    setup->model.impulse_propellant_at_event_N = impulse.propellant_N;
-    active_ = std::move(next);
-    setup_ = std::move(*setup);
+    const ImpulseChange impulse = apply_event_impulse(event, next.model, t_, x_);
+    next.model.impulse_at_event_m_s = impulse.delta_v_m_s;
+    next.model.impulse_propellant_at_event_N = impulse.propellant_N;
+    active_phase_ = transition->to;
+    setup_ = std::move(next);
     begin_phase_run();
     take_range_reference(index);
     record_event(index);
@@ -397,13 +399,15 @@ class Flight {
     advance_print_time();
     dynamics::evaluate_all(setup_->model, t_, x_, dxdt_, values_);
     abort_limits_.clear();
-    const auto limit = [&](std::string_view input, VariableId v, const std::optional<double>& value,
+    const auto limit = [&](PseudoAbort kind, std::string_view input, VariableId v, const std::optional<double>& value,
                            events::CrossingDirection direction) {
-      if (value) abort_limits_.push_back(AbortLimit{input, v, *value, direction});
+      if (value) abort_limits_.push_back(AbortLimit{kind, input, v, *value, direction});
     };
-    limit("MAXTIM", variable_id("TIME"), setup_->max_time_s, events::CrossingDirection::increasing);
-    limit("ALTMAX", variable_id("ALTITO"), setup_->max_altitude_m, events::CrossingDirection::increasing);
-    limit("ALTMIN", variable_id("ALTITO"), setup_->min_altitude_m, events::CrossingDirection::decreasing);
+    limit(PseudoAbort::max_time, "MAXTIM", variable_id("TIME"), setup_->max_time_s, events::CrossingDirection::increasing);
+    limit(PseudoAbort::max_altitude, "ALTMAX", variable_id("ALTITO"), setup_->max_altitude_m,
+          events::CrossingDirection::increasing);
+    limit(PseudoAbort::min_altitude, "ALTMIN", variable_id("ALTITO"), setup_->min_altitude_m,
+          events::CrossingDirection::decreasing);
     collect_watches();
   }
 
@@ -457,11 +461,12 @@ class Flight {
   // (Eqs. VII-3 to VII-5): the great circle through the vehicle's position then, along RNGAZ or
   // its heading, for this phase and every later one.
   void take_range_reference(std::size_t index) {
-    if (range_origin_.great_circle || schedule_->spec(index).number != range_reference_.event_number) return;
-    const bool inertial = range_reference_.frame == auxiliary::RangeReferenceFrame::inertial;
-    const double heading = range_reference_.heading_rad.value_or(values_[inertial ? variable_id("AZVELI") : variable_id("AZVELR")]);
+    if (range_origin_.great_circle || schedule_->spec(index).number != settings_->range_reference.event_number) return;
+    const auxiliary::RangeReferenceSettings& range_reference = settings_->range_reference;
+    const bool inertial = range_reference.frame == auxiliary::RangeReferenceFrame::inertial;
+    const double heading = range_reference.heading_rad.value_or(values_[inertial ? variable_id("AZVELI") : variable_id("AZVELR")]);
     range_origin_.great_circle = auxiliary::GreatCircleReference{
-        .frame = range_reference_.frame,
+        .frame = range_reference.frame,
         .geocentric_lat_rad = values_[variable_id("GCLAT")],
         .relative_lon_rad = values_[variable_id("LONG")],
         .heading_rad = heading,
@@ -488,9 +493,10 @@ class Flight {
     dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
     if (observer_) observer_->row(values_, std::nullopt);
     result_.end = FlightEnd::aborted;
+    result_.abort = limit.kind;
     result_.reason = fmt::format("{} = {} reached ({} = {}) at t = {} s in the phase of event {}", limit.input,
                                  limit.limit, variable_info(limit.variable).name, values_[limit.variable], t_,
-                                 number_text(active_.event_number));
+                                 number_text(setup_->event_number));
     return false;
   }
 
@@ -503,12 +509,12 @@ class Flight {
 
   void keep_checkpoint(const std::vector<std::size_t>& indices);
 
-  const input::Deck* deck_;
+  const FlightSettings* settings_;
   TrajectoryObserver* observer_;
   FlightOptions options_;
   FlightResult result_;
-  input::Phase active_;
-  std::optional<PhaseSetup> setup_;
+  std::size_t active_phase_ = 0;  // index of the phase in force into settings_->phases
+  std::optional<PhaseSettings> setup_;  // that phase as started (its models completed by the state)
   std::optional<events::EventSchedule> schedule_;
   std::optional<Stepper> stepper_;
   std::vector<AbortLimit> abort_limits_;
@@ -522,8 +528,6 @@ class Flight {
   std::optional<Diagnostic> step_error_;
   std::vector<double> g_start_;  // each watch's criterion - target at the step's start
   dynamics::RangeOrigin range_origin_;  // where ranges are measured from (the initial state, RNGEVT)
-  input::RangeReferenceSettings range_reference_;
-  std::vector<VariableId> referenced_;  // every variable the deck names (referenced_variables.hpp)
   double t_ = 0.0;
   double phase_start_s_ = 0.0;
   double next_print_s_ = 0.0;
@@ -537,10 +541,10 @@ class FlightSnapshot {
   FlightSnapshot(const Flight& flight, std::vector<std::size_t> pending, double time_s, std::vector<double> numbers,
                  std::size_t steps)
       : flight_(flight), pending_(std::move(pending)), time_s_(time_s), numbers_(std::move(numbers)), steps_(steps) {}
-  [[nodiscard]] FlightResult resume(const input::Deck& deck, TrajectoryObserver* observer,
+  [[nodiscard]] FlightResult resume(const FlightSettings& settings, TrajectoryObserver* observer,
                                     const FlightOptions& options) const {
     Flight flight = flight_;
-    return flight.resume(deck, observer, options, pending_);
+    return flight.resume(settings, observer, options, pending_);
   }
   [[nodiscard]] double time_s() const { return time_s_; }
   [[nodiscard]] const std::vector<double>& numbers() const { return numbers_; }
@@ -573,13 +577,13 @@ double FlightCheckpoint::time_s() const { return snapshot_->time_s(); }
 const std::vector<double>& FlightCheckpoint::event_numbers() const { return snapshot_->numbers(); }
 std::size_t FlightCheckpoint::steps() const { return snapshot_->steps(); }
 
-FlightResult fly(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options) {
-  return detail::Flight(deck, observer, options).run();
+FlightResult fly(const FlightSettings& settings, TrajectoryObserver* observer, const FlightOptions& options) {
+  return detail::Flight(settings, observer, options).run();
 }
 
-FlightResult resume(const FlightCheckpoint& from, const input::Deck& deck, TrajectoryObserver* observer,
+FlightResult resume(const FlightCheckpoint& from, const FlightSettings& settings, TrajectoryObserver* observer,
                     const FlightOptions& options) {
-  return from.snapshot().resume(deck, observer, options);
+  return from.snapshot().resume(settings, observer, options);
 }
 
 }  // namespace openpost::sim

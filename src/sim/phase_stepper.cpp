@@ -2,7 +2,7 @@
 
 namespace openpost::sim {
 
-void emplace_stepper(std::optional<Stepper>& stepper, const PhaseSetup& setup, std::size_t dimension) {
+void emplace_stepper(std::optional<Stepper>& stepper, const PhaseSettings& setup, std::size_t dimension) {
   const double mu = setup.model.planet.mu_m3_s2;
   switch (setup.integrator) {
     case IntegratorKind::rk4: stepper.emplace(std::in_place_type<integrators::Rk4>, dimension); return;

@@ -11,7 +11,7 @@
 #include "openpost/integrators/laplace.hpp"
 #include "openpost/integrators/rk4.hpp"
 #include "openpost/integrators/shanks8.hpp"
-#include "phase_setup.hpp"
+#include "openpost/sim/flight_settings.hpp"
 
 namespace openpost::sim {
 
@@ -19,6 +19,6 @@ using Stepper = std::variant<integrators::Rk4, integrators::Shanks8, integrators
                              integrators::Encke<integrators::Rk4Method>, integrators::Encke<integrators::Shanks8Method>>;
 
 // The stepper `setup` asks for, for a state of `dimension` components, into `stepper`.
-void emplace_stepper(std::optional<Stepper>& stepper, const PhaseSetup& setup, std::size_t dimension);
+void emplace_stepper(std::optional<Stepper>& stepper, const PhaseSettings& setup, std::size_t dimension);
 
 }  // namespace openpost::sim

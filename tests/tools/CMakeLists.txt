@@ -77,9 +77,9 @@ openpost_cli_test(run_search_target 0 "search converged: every constraint is met
 openpost_cli_test(run_search_not_converged 3 "search did not converge: MAXITR iterations reached"
   run ${run_decks}/target_apogee_one_iteration.deck -o ${run_dir}/target_apogee_one_iteration)
 # A model reading an output computed after it is a deck error for check and run alike, before
-# anything is flown or written (sim/phase_check.hpp).
+# anything is flown or written (scenario/flight_settings.hpp), at the table that reads it.
 openpost_cli_test(check_late_output 2
-  "table_reads_velocity_margin.deck:4:1: error: DVMAR cannot be read in the phase of event 1 .*\\[SIM_MODEL_READS_LATE_OUTPUT\\]\n.*: 1 error\\(s\\), 0 warning\\(s\\): nothing was run"
+  "table_reads_velocity_margin.deck:10:1: error: DVMAR cannot be read in the phase of event 1 .*\\[SIM_MODEL_READS_LATE_OUTPUT\\]\n.*: 1 error\\(s\\), 0 warning\\(s\\): nothing was run"
   check ${run_decks}/table_reads_velocity_margin.deck)
 openpost_cli_test(run_late_output 2 "SIM_MODEL_READS_LATE_OUTPUT.*nothing was run, nothing was written"
   run ${run_decks}/table_reads_velocity_margin.deck -o ${run_dir}/table_reads_velocity_margin)

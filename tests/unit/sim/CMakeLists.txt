@@ -1,4 +1,4 @@
-openpost_add_unit_tests(sim
+openpost_add_unit_tests(sim LINK openpost_scenario openpost_input SOURCES
   # the Kepler problem through the engine: invariants and the integrators' orders
   two_body_test.cpp
   # event location, simultaneous events, pseudo-aborts, failures

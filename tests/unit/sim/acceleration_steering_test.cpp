@@ -106,11 +106,19 @@ $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 60.0 $END
   EXPECT_GT(at(rows.rows.back(), "ALTITO"), 30000.0);  // an ascent: ~ (3 - 1) g t^2 / 2 = 35 km
 }
 
-FlightResult fly_unchecked(const std::string& text) {
+input::Deck read_unchecked(const std::string& text) {
   Diagnostics diagnostics;
-  const std::optional<input::Deck> deck = input::read_deck_text(text, "test.deck", diagnostics);
+  std::optional<input::Deck> deck = input::read_deck_text(text, "test.deck", diagnostics);
   if (!deck) throw std::runtime_error("the test deck does not read");
-  return fly(*deck, nullptr);
+  return std::move(*deck);
+}
+
+FlightResult fly_unchecked(const std::string& text) { return test::fly_deck(read_unchecked(text), nullptr); }
+
+// The deck error that `openpost check` finds (nothing is flown); the text of an empty
+// diagnostic when there is none, which the callers' expectations then report.
+Diagnostic refused(const std::string& text) {
+  return test::deck_error(read_unchecked(text)).value_or(Diagnostic{});
 }
 
 TEST(AccelerationSteeringErrors, AnAngleBoundThatStopsTheHoldEndsTheFlightWithTheEquationAndControls) {
@@ -130,40 +138,40 @@ TEST(AccelerationSteeringErrors, AnAngleBoundThatStopsTheHoldEndsTheFlightWithTh
 }
 
 TEST(AccelerationSteeringErrors, ControlsAndEquationsMustPair) {
-  const FlightResult result = fly_unchecked(glider("GACTL(2) = 'BNKANG',"));
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("generalized acceleration steering (GASTR) in the phase of event 1 has 2 controls "
+  const Diagnostic problem = refused(glider("GACTL(2) = 'BNKANG',"));
+  EXPECT_EQ(problem.severity, Severity::error);
+  EXPECT_NE(problem.message.find("generalized acceleration steering (GASTR) in the phase of event 1 has 2 controls "
                                "(GACTL) and 1 equations (GAVAR)"),
             std::string::npos)
-      << result.reason;
+      << problem.message;
 }
 
 TEST(AccelerationSteeringErrors, AControlOutsideThePhasesAngleSetIsRefused) {
-  const FlightResult result = fly_unchecked(glider("GACTL = 'PITI',"));
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("GACTL(1) = 'PITI' in the phase of event 1 is not a control of generalized "
+  const Diagnostic problem = refused(glider("GACTL = 'PITI',"));
+  EXPECT_EQ(problem.severity, Severity::error);
+  EXPECT_NE(problem.message.find("GACTL(1) = 'PITI' in the phase of event 1 is not a control of generalized "
                                "acceleration steering: the controls are the phase's steering angles, ALPHA, BETA "
                                "and BNKANG (STEER), and the throttle ETA"),
             std::string::npos)
-      << result.reason;
+      << problem.message;
 }
 
 TEST(AccelerationSteeringErrors, TheThrottleNeedsAnEngine) {
-  const FlightResult result = fly_unchecked(glider("GACTL = 'ETA',"));
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("GACTL(1) = 'ETA' in the phase of event 1 is not a control of generalized "
+  const Diagnostic problem = refused(glider("GACTL = 'ETA',"));
+  EXPECT_EQ(problem.severity, Severity::error);
+  EXPECT_NE(problem.message.find("GACTL(1) = 'ETA' in the phase of event 1 is not a control of generalized "
                                "acceleration steering: the throttle ETA needs an engine that is on"),
             std::string::npos)
-      << result.reason;
+      << problem.message;
 }
 
 TEST(AccelerationSteeringErrors, AnEquationOnAnIntegralIsRefused) {
   // The manual's example of what the option cannot do: hold the altitude (an integral).
-  const FlightResult result = fly_unchecked(glider("GAVAR = 'ALTITO', GAVAL = 40000.0,"));
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("GAVAR(1) = 'ALTITO' in the phase of event 1 is not computed from the forces"),
+  const Diagnostic problem = refused(glider("GAVAR = 'ALTITO', GAVAL = 40000.0,"));
+  EXPECT_EQ(problem.severity, Severity::error);
+  EXPECT_NE(problem.message.find("GAVAR(1) = 'ALTITO' in the phase of event 1 is not computed from the forces"),
             std::string::npos)
-      << result.reason;
+      << problem.message;
 }
 
 }  // namespace

@@ -53,11 +53,11 @@ TEST(FlightCheckpoint, ResumingWithTheSameDeckIsTheSameFlight) {
   std::vector<FlightCheckpoint> checkpoints;
   FlightOptions options;
   options.checkpoints = &checkpoints;
-  const FlightResult full = fly(deck, nullptr, options);
+  const FlightResult full = test::fly_deck(deck, nullptr, options);
   ASSERT_EQ(full.end, FlightEnd::final_event) << full.reason;
   ASSERT_EQ(checkpoints.size(), full.events.size() - 1);  // one per occurrence after event 1
   for (const FlightCheckpoint& c : checkpoints)
-    expect_same_flight(resume(c, deck, nullptr), full, "from event " + std::to_string(c.event_numbers().front()));
+    expect_same_flight(resume(c, test::settings_of(deck), nullptr), full, "from event " + std::to_string(c.event_numbers().front()));
 }
 
 // The ascent with element `element` of input `input` of event `event` set to `value` (SI).
@@ -74,13 +74,13 @@ TEST(FlightCheckpoint, AnInputOfAnEventsPhaseActsFromItsOccurrence) {
   std::vector<FlightCheckpoint> checkpoints;
   FlightOptions options;
   options.checkpoints = &checkpoints;
-  static_cast<void>(fly(nominal, nullptr, options));
+  static_cast<void>(test::fly_deck(nominal, nullptr, options));
   const input::Deck deck = changed(5.0, input::input_id("PITPC"), 2, -0.012 * std::numbers::pi / 180.0);
-  const FlightCheckpoint* from = resume_point(checkpoints, nominal, 5.0, input::input_id("PITPC"));
+  const FlightCheckpoint* from = scenario::resume_point(checkpoints, nominal, 5.0, input::input_id("PITPC"));
   ASSERT_NE(from, nullptr);
   EXPECT_EQ(from->event_numbers(), std::vector<double>{5.0});
-  const FlightResult full = fly(deck, nullptr);
-  expect_same_flight(resume(*from, deck, nullptr), full, "PITPC(2) of event 5");
+  const FlightResult full = test::fly_deck(deck, nullptr);
+  expect_same_flight(resume(*from, test::settings_of(deck), nullptr), full, "PITPC(2) of event 5");
   EXPECT_GT(from->steps(), (full.steps + full.trial_steps) / 10);  // 261 s of the 1344 s not flown again
 }
 
@@ -91,12 +91,12 @@ TEST(FlightCheckpoint, ACriterionActsFromTheOccurrenceOfThePrimaryEventBefore) {
   std::vector<FlightCheckpoint> checkpoints;
   FlightOptions options;
   options.checkpoints = &checkpoints;
-  static_cast<void>(fly(nominal, nullptr, options));
+  static_cast<void>(test::fly_deck(nominal, nullptr, options));
   const input::Deck deck = changed(3.0, input::input_id("VALUE"), 1, 74.5);
-  const FlightCheckpoint* from = resume_point(checkpoints, nominal, 3.0, input::input_id("VALUE"));
+  const FlightCheckpoint* from = scenario::resume_point(checkpoints, nominal, 3.0, input::input_id("VALUE"));
   ASSERT_NE(from, nullptr);
   EXPECT_EQ(from->event_numbers(), std::vector<double>{2.0});
-  expect_same_flight(resume(*from, deck, nullptr), fly(deck, nullptr), "VALUE of event 3");
+  expect_same_flight(resume(*from, test::settings_of(deck), nullptr), test::fly_deck(deck, nullptr), "VALUE of event 3");
 }
 
 TEST(FlightCheckpoint, TheInputsOfEventOneHaveNoCheckpoint) {
@@ -104,9 +104,9 @@ TEST(FlightCheckpoint, TheInputsOfEventOneHaveNoCheckpoint) {
   std::vector<FlightCheckpoint> checkpoints;
   FlightOptions options;
   options.checkpoints = &checkpoints;
-  static_cast<void>(fly(nominal, nullptr, options));
-  EXPECT_EQ(resume_point(checkpoints, nominal, 1.0, input::input_id("WGTSG")), nullptr);
-  EXPECT_EQ(resume_point(checkpoints, nominal, 2.0, input::input_id("VALUE")), nullptr);  // watched from event 1
+  static_cast<void>(test::fly_deck(nominal, nullptr, options));
+  EXPECT_EQ(scenario::resume_point(checkpoints, nominal, 1.0, input::input_id("WGTSG")), nullptr);
+  EXPECT_EQ(scenario::resume_point(checkpoints, nominal, 2.0, input::input_id("VALUE")), nullptr);  // watched from event 1
 }
 
 }  // namespace

@@ -169,7 +169,7 @@ TEST(FlightFailure, AnEventNeverReachedStopsWithTheStepLimitNamingThePhase) {
   // Nothing but a criterion that never happens and no abort: the step limit names the phase.
   FlightOptions options;
   options.max_steps_per_phase = 1000;
-  const FlightResult result = fly(test::read_test_deck(R"($GENDAT
+  const FlightResult result = test::fly_deck(test::read_test_deck(R"($GENDAT
   PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'NONE', GDLAT = 0, LONG = 0, ALTITO = 400000.0,
   VELI = 7668.6, DT = 10.0, FESN = 2,
 $END

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "fly_deck.hpp"
-#include "openpost/sim/phase_check.hpp"
 
 namespace openpost::sim {
 namespace {
@@ -220,10 +219,10 @@ $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 150.0 $END
 // argument is the Sun's cone angle, a station's elevation or the velocity margin (from ISPV)
 // would need the forces it determines (SIM_MODEL_READS_LATE_OUTPUT, with the hint that INTGV may
 // take it). Nothing is flown.
-TEST(UserIntegrals, AnAerodynamicTableOfATrackingOrSunVariableIsRefusedWhenFlown) {
+TEST(UserIntegrals, AnAerodynamicTableOfATrackingOrSunVariableIsADeckError) {
   for (const std::string variable : {"SCONE", "TKELV1", "DVMAR"}) {
     SCOPED_TRACE(variable);
-    const FlightResult result = fly_text(fmt::format(R"($GENDAT
+    const std::optional<Diagnostic> problem = test::deck_error(test::read_test_deck(fmt::format(R"($GENDAT
   PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,
   VELR = 0.0, WGTSG = 1000.0, SREF = 1.0, AERO = 'LIFTDRAG', CDT = 'CD', DT = 0.5, FESN = 2,
   TKLAT = 0.1, TKLON = 0.1,
@@ -231,16 +230,13 @@ $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 10.0 $END
 $TABLE NAME = 'CD', ARGS = '{}', X = -90.0, 180.0, F = 1.0, 1.0 $END
 )",
-                                                     variable));
-    ASSERT_EQ(result.end, FlightEnd::failed) << result.reason;
-    ASSERT_TRUE(result.failure.has_value());
-    EXPECT_EQ(result.failure->id, "SIM_PHASE_NOT_BUILT");
-    EXPECT_NE(result.reason.find("[SIM_MODEL_READS_LATE_OUTPUT]"), std::string::npos) << result.reason;
+                                                                                                  variable)));
+    ASSERT_TRUE(problem.has_value());
+    EXPECT_EQ(problem->id, "SIM_MODEL_READS_LATE_OUTPUT");
     // The variable, the phase and the way out (the text's wording is the catalog's, not tested).
-    EXPECT_NE(result.reason.find(variable + " cannot be read"), std::string::npos) << result.reason;
-    EXPECT_NE(result.reason.find("phase of event 1"), std::string::npos) << result.reason;
-    EXPECT_NE(result.reason.find("(INTGV) may take it"), std::string::npos) << result.reason;
-    EXPECT_EQ(result.steps, 0u);
+    EXPECT_NE(problem->message.find(variable + " cannot be read"), std::string::npos) << problem->message;
+    EXPECT_NE(problem->message.find("phase of event 1"), std::string::npos) << problem->message;
+    EXPECT_NE(problem->message.find("(INTGV) may take it"), std::string::npos) << problem->message;
   }
 }
 
@@ -250,12 +246,13 @@ $TABLE NAME = 'CD', ARGS = '{}', X = -90.0, 180.0, F = 1.0, 1.0 $END
 namespace openpost::sim::test {
 namespace {
 
-// `openpost check` finds the same before anything is flown (sim/phase_check.hpp): every phase of
-// the deck is set up in deck order; a table carried through three phases is one problem, at the
+// `openpost check` finds the same before anything is flown (scenario/flight_settings.hpp): every
+// phase the deck can start is set up; a table carried through three phases is one problem, at the
 // first; a drag table of a force is SIM_TABLE_READS_FORCES; a clean deck has none.
 TEST(PhaseModelCheck, AModelReadingALaterOutputIsADeckErrorReportedOnce) {
   const auto checked = [](std::string_view argument) {
-    return check_phase_models(read_test_deck(fmt::format(R"($GENDAT
+    Diagnostics problems;
+    (void)scenario::flight_settings(read_test_deck(fmt::format(R"($GENDAT
   PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,
   VELR = 0.0, WGTSG = 1000.0, SREF = 1.0, AERO = 'LIFTDRAG', CDT = 'CD', DT = 0.5, FESN = 3,
 $END
@@ -263,13 +260,15 @@ $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 5.0 $END
 $GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 10.0 $END
 $TABLE NAME = 'CD', ARGS = '{}', X = -1.0e9, 1.0e9, F = 1.0, 1.0 $END
 )",
-                                                         argument)));
+                                                           argument)),
+                                    problems);
+    return problems;
   };
   const Diagnostics late = checked("DVMAR");
   ASSERT_EQ(late.items().size(), 1u);
   EXPECT_EQ(late.items()[0].id, "SIM_MODEL_READS_LATE_OUTPUT");
   EXPECT_NE(late.items()[0].message.find("phase of event 1"), std::string::npos) << late.items()[0].message;
-  EXPECT_EQ(late.items()[0].loc.line, 1u);  // the phase's $GENDAT
+  EXPECT_EQ(late.items()[0].loc.line, 7u);  // the table's $TABLE group
   const Diagnostics force = checked("ASM");
   ASSERT_EQ(force.items().size(), 1u);
   EXPECT_EQ(force.items()[0].id, "SIM_TABLE_READS_FORCES");

@@ -184,11 +184,13 @@ $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = {:.17g} $END
   EXPECT_LT((r1 - r0).norm(), 1e-3);  // back at perigee after 100 periods
 }
 
-TEST(Propagators, LaplaceRefusesAPhaseThatIsNotACoast) {
-  const FlightResult r = fly_text(j2_day("INTEG = 'LAPLACE', DT = 60.0,"));
-  EXPECT_EQ(r.end, FlightEnd::failed);
-  ASSERT_TRUE(r.failure.has_value());
-  EXPECT_NE(r.reason.find("SIM_LAPLACE_NOT_COASTING"), std::string::npos) << r.reason;
+TEST(Propagators, LaplaceRefusesAPhaseThatIsNotACoastAsADeckError) {
+  const input::Deck deck = test::read_test_deck(j2_day("INTEG = 'LAPLACE', DT = 60.0,"));
+  const std::optional<Diagnostic> problem = test::deck_error(deck);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->id, "SIM_LAPLACE_NOT_COASTING");
+  // At INTEG, the input that asks for the two-body propagator.
+  EXPECT_EQ(problem->loc.line, deck.phases[0].inputs.find(input::input_id("INTEG"))->loc.line);
 }
 
 TEST(Propagators, TheTrueAnomalyStepTakesEqualAnglesOfTheConic) {

@@ -109,11 +109,15 @@ TEST(RateOptions, ARateTheOptionDoesNotTakeIsRefused) {
       two_phases(kCoast, "ALPHA = 5.0", "STEER = 'RATES', RATOPT = 2, ALPDPC = 0.5, WXPC = 1.0"), "test.deck",
       diagnostics);
   ASSERT_TRUE(deck.has_value());
-  const FlightResult result = fly(*deck, nullptr);
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("WXPC is set in the group of event 2, but rate steering option 2 (RATOPT) does not take it"),
+  // A deck error of `openpost check` (nothing is flown), at WXPC itself.
+  const std::optional<Diagnostic> problem = test::deck_error(*deck);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->id, "SIM_STEERING_INPUT_UNUSED");
+  EXPECT_NE(problem->message.find("WXPC is set in the group of event 2, but rate steering option 2 (RATOPT) does not take it"),
             std::string::npos)
-      << result.reason;
+      << problem->message;
+  EXPECT_EQ(problem->loc.line, deck->phases[1].own_inputs.find(input::input_id("WXPC"))->loc.line);
+  EXPECT_EQ(problem->loc.column, deck->phases[1].own_inputs.find(input::input_id("WXPC"))->loc.column);
 }
 
 }  // namespace

@@ -207,36 +207,37 @@ $GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 40.0 $END
     EXPECT_NEAR(at_event(result, 2, name), at_event(result, 1, name), 1e-12) << name;
 }
 
-FlightResult fly_unchecked(const std::string& text) {
+// The deck error that `openpost check` finds in `text` (nothing is flown).
+Diagnostic refused(const std::string& text) {
   Diagnostics diagnostics;
   std::optional<input::Deck> deck = input::read_deck_text(text, "test.deck", diagnostics);
   if (!deck) throw std::runtime_error("the test deck does not read");
-  return fly(*deck, nullptr);
+  return test::deck_error(*deck).value_or(Diagnostic{});
 }
 
 TEST(SteeringErrors, ACoefficientForATableChannelIsRefused) {
-  const FlightResult result = fly_unchecked("$GENDAT" + kCoast + R"(
+  const Diagnostic problem = refused("$GENDAT" + kCoast + R"(
   STEER = 'INERTIAL', PITLAW = 'TABLE', PITTAB = 'PITCH', PITPC(2) = 1.0, FESN = 2,
 $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END
 $TABLE NAME = 'PITCH', ARGS = 'TIME', X = 0.0, 20.0, F = 10.0, 30.0 $END
 )");
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("PITPC(2) is set in the group of event 1, but the pitch angle channel's law is TABLE"),
+  EXPECT_EQ(problem.id, "SIM_STEERING_INPUT_UNUSED");
+  EXPECT_NE(problem.message.find("PITPC(2) is set in the group of event 1, but the pitch angle channel's law is TABLE"),
             std::string::npos)
-      << result.reason;
+      << problem.message;
 }
 
 TEST(SteeringErrors, AnArgumentComputedAfterTheAttitudeIsRefused) {
-  const FlightResult result = fly_unchecked("$GENDAT" + kCoast + R"(
+  const Diagnostic problem = refused("$GENDAT" + kCoast + R"(
   ALPPC = 0.0, 1.0, ALPPCV = 'AZB', FESN = 2,
 $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END
 )");
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  EXPECT_NE(result.reason.find("steering input ALPPCV takes AZB, which is computed after the attitude (phase of event 1)"),
+  EXPECT_EQ(problem.id, "SIM_STEERING_READS_LATE_VARIABLE");
+  EXPECT_NE(problem.message.find("steering input ALPPCV takes AZB, which is computed after the attitude (phase of event 1)"),
             std::string::npos)
-      << result.reason;
+      << problem.message;
 }
 
 TEST(SteeringErrors, ATableThatDoesNotExistIsADeckError) {

@@ -103,11 +103,10 @@ $TABLE NAME = 'CM', ARGS = 'DELFP', X = -20.0, 20.0, F = 0.14, -0.06 $END
   }
 }
 
-TEST(Trim, ADeckWithoutTrimmingEnginesIsRefused) {
-  const FlightResult result = fly_text(trimmed_deck(""));
-  ASSERT_EQ(result.end, FlightEnd::failed);
-  ASSERT_TRUE(result.failure.has_value());
-  EXPECT_NE(result.failure->message.find("TRIM_NO_TRIMMING_ENGINE"), std::string::npos) << result.failure->message;
+TEST(Trim, ADeckWithoutTrimmingEnginesIsADeckError) {
+  const std::optional<Diagnostic> problem = test::deck_error(test::read_test_deck(trimmed_deck("")));
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_EQ(problem->id, "TRIM_NO_TRIMMING_ENGINE");
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #pragma once
+
 // Downrange and crossrange over a reference great circle (manual p. VII-3, Eqs. VII-3 to VII-6):
 // the reference passes through a point O (geocentric latitude phi*, longitude theta*) with
 // heading A* (clockwise from North); the vehicle at P (phi_c, theta) is u along the circle and v
@@ -10,12 +11,21 @@
 // angles are exact on the sphere of directions; on the oblate planet the distance is the
 // manual's approximation (geodesic.hpp gives the ellipsoid's shortest path).
 
+#include <optional>
+
 namespace openpost::auxiliary {
 
 // How the reference circle moves (RNGREF).
 enum class RangeReferenceFrame {
   planet_fixed,  // Eq. VII-4: theta'' = theta - theta*
   inertial,      // Eq. VII-5: theta'' = theta - theta* + omega_p (t - t*)
+};
+
+// Where and how the reference great circle is taken (RNGEVT, RNGREF, RNGAZ).
+struct RangeReferenceSettings {
+  double event_number = 1.0;  // RNGEVT: the event whose first occurrence takes it
+  RangeReferenceFrame frame = RangeReferenceFrame::planet_fixed;
+  std::optional<double> heading_rad;  // RNGAZ; else the vehicle's heading there
 };
 
 // The reference point and heading, taken at time t* (the initial state or an event).
@@ -44,3 +54,5 @@ struct GreatCircleRange {
                                                   double rotation_rate_rad_s);
 
 }  // namespace openpost::auxiliary
+
+

@@ -43,6 +43,10 @@ struct AngularSteering {
 // reused only for the very angle (bit for bit) they were computed from.
 void remember_constant_angles(AngularSteering& steering);
 
+// The output variables of a set's angles, in its order (ALPHA BETA BNKANG; ROLI YAWI PITI;
+// YAWR PITR ROLR).
+[[nodiscard]] std::array<VariableId, 3> angle_variables(AngleSet set);
+
 // Rate steering: the body rates (omega_x, omega_y, omega_z) of the body relative to the inertial
 // frame, in body axes, drive the quaternion. Option 1 of the manual's nine gives them as cubic
 // polynomials (Eq. V-45; rad/s per unit of the argument^i); options 2 to 8 give three of the six

@@ -17,14 +17,8 @@
 
 namespace openpost::input {
 
-struct RangeReferenceSettings {
-  double event_number = 1.0;  // RNGEVT: where the reference great circle is taken
-  auxiliary::RangeReferenceFrame frame = auxiliary::RangeReferenceFrame::planet_fixed;
-  std::optional<double> heading_rad;  // RNGAZ; else the vehicle's heading there
-};
-
 // From the first event's inputs.
-[[nodiscard]] RangeReferenceSettings range_reference_settings(const Deck& deck);
+[[nodiscard]] auxiliary::RangeReferenceSettings range_reference_settings(const Deck& deck);
 
 using TrackingStations = std::array<std::optional<auxiliary::TrackingStation>, openpost::catalog::kTrackingStationCount>;
 

@@ -57,6 +57,9 @@ class InputSet {
   // input that another input of this set names (InputSpec::dimension_from).
   [[nodiscard]] Dimension dimension_of(InputId id, std::size_t element) const;
 
+  // Whether both hold the same inputs: the same elements, from the same places, set here alike.
+  [[nodiscard]] bool same_as(const InputSet& other) const;
+
   void set(InputId id, InputValue value);  // as set by this phase's group
   // POST's carry-over rule: take every non-event input of the previous phase that this group did
   // not set, and the elements this group left unset of the arrays it did set.

@@ -1,7 +1,7 @@
 #pragma once
 // The $SEARCH problem of a deck as a model of the search (problem.hpp, manual Eqs. VIII-4 to
 // VIII-8): the independent variables set their events' inputs (input::set_input), the whole
-// trajectory is flown (sim::fly), and the cost and the constraints are read at their events, on
+// trajectory is flown (sim::fly of the deck's flight settings), and the cost and the constraints are read at their events, on
 // each event's plus side (the values with the models of the phase it starts). A trajectory that
 // aborts, fails or misses an event of the problem is a failed evaluation, with the reason. A
 // trial point may move an event out of reach: each phase of a search trajectory may take ten
@@ -10,7 +10,7 @@
 //
 // POST's saving for the sensitivities: every trajectory keeps a checkpoint at each event, and a
 // perturbed trajectory (evaluate_near) flies on from the last checkpoint before which the
-// perturbed input cannot have acted (sim::resume_point): the first occurrence of its event, or
+// perturbed input cannot have acted (scenario::resume_point): the first occurrence of its event, or
 // for a criterion input (VALUE) of the primary event before it. The result is that of a flight
 // from the start, bit for bit; Evaluation::work counts only the steps actually integrated.
 

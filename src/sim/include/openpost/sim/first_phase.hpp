@@ -1,17 +1,17 @@
 #pragma once
 // The first phase's equations-of-motion model and initial state, built exactly as fly() builds
 // them: for benchmarks and tools that evaluate the derivative (dynamics::evaluate_derivative)
-// directly on a deck's vehicle.
+// directly on a flight's vehicle.
 //
 //   Diagnostic why;
-//   std::optional<sim::FirstPhase> phase = sim::first_phase(deck, &why);
+//   std::optional<sim::FirstPhase> phase = sim::first_phase(settings, &why);
 
 #include <optional>
 #include <vector>
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/dynamics/flight_model.hpp"
-#include "openpost/input/deck.hpp"
+#include "openpost/sim/flight_settings.hpp"
 
 namespace openpost::sim {
 
@@ -20,7 +20,7 @@ struct FirstPhase {
   std::vector<double> state;  // at t = 0 (dynamics/state_layout.hpp)
 };
 
-// Nothing, with the reason in `failure` (if not null), when the phase cannot be set up.
-[[nodiscard]] std::optional<FirstPhase> first_phase(const input::Deck& deck, Diagnostic* failure = nullptr);
+// Nothing, with the reason in `failure` (if not null), when the phase cannot be started.
+[[nodiscard]] std::optional<FirstPhase> first_phase(const FlightSettings& flight, Diagnostic* failure = nullptr);
 
 }  // namespace openpost::sim

@@ -1,10 +1,11 @@
 #pragma once
-// Flying a deck's trajectory (manual Section VI): the phases one after the other, each started by
-// its event and flown with its own models, integrator and step, the events located inside the
-// steps, until the final event (FESN), a pseudo-abort (MAXTIM, ALTMAX, ALTMIN) or a failure.
+// Flying a trajectory (manual Section VI): the phases one after the other, each started by its
+// event and flown with its own models, integrator and step, the events located inside the steps,
+// until the final event (FESN), a pseudo-abort (MAXTIM, ALTMAX, ALTMIN) or a failure. The flight
+// takes its settings only (flight_settings.hpp; scenario::flight_settings makes them of a deck).
 //
 //   struct Rows : sim::TrajectoryObserver { void row(...) override { ... } } rows;
-//   sim::FlightResult result = sim::fly(deck, &rows);
+//   sim::FlightResult result = sim::fly(settings, &rows);
 
 #include <cstddef>
 #include <functional>
@@ -16,15 +17,18 @@
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/variable_values.hpp"
-#include "openpost/input/deck.hpp"
+#include "openpost/sim/flight_settings.hpp"
 
 namespace openpost::sim {
 
 enum class FlightEnd {
   final_event,  // the event FESN occurred
-  aborted,      // MAXTIM, ALTMAX or ALTMIN was reached (DECK.md: exit status 4)
-  failed,       // a numerical failure or a phase that could not be set up: `failure` says which
+  aborted,      // MAXTIM, ALTMAX or ALTMIN was reached (DECK.md: exit status 4): `abort` says which
+  failed,       // a numerical failure or a phase that could not be started: `failure` says which
 };
+
+// The pseudo-abort that ended an aborted flight (manual p. VI-1).
+enum class PseudoAbort { max_time, max_altitude, min_altitude };
 
 struct EventOccurrence {
   double number = 0.0;
@@ -36,6 +40,7 @@ struct FlightResult {
   FlightEnd end = FlightEnd::failed;
   std::string reason;                // one line: "final event 100 at t = 30 s", "ALTMIN reached ..."
   std::optional<Diagnostic> failure;  // when end == failed
+  std::optional<PseudoAbort> abort;   // when end == aborted
   std::vector<EventOccurrence> events;
   VariableValues final_values;       // where the trajectory ended
   std::size_t steps = 0;             // accepted integration steps, event iterations excluded
@@ -77,9 +82,9 @@ class FlightSnapshot;
 
 // The whole state of a flight at the instant events occur, before their phases start: the
 // trajectory so far (its events, its steps) and everything the flight carries. A flight resumed
-// from it with a deck that differs only in inputs that cannot have acted before it (see
-// resume_point) is, bit for bit, the flight of that deck from the start: POST's saving for the
-// perturbed trajectories of a search.
+// from it with settings of the same structure (FlightSettings::same_structure) that differ only
+// in what cannot have acted before it (see scenario::resume_point) is, bit for bit, the flight of
+// those settings from the start: POST's saving for the perturbed trajectories of a search.
 class FlightCheckpoint {
  public:
   explicit FlightCheckpoint(std::shared_ptr<const detail::FlightSnapshot> snapshot);
@@ -92,26 +97,13 @@ class FlightCheckpoint {
   std::shared_ptr<const detail::FlightSnapshot> snapshot_;
 };
 
-// Flies `deck` (validated by input::read_deck). `observer` may be null.
-[[nodiscard]] FlightResult fly(const input::Deck& deck, TrajectoryObserver* observer, const FlightOptions& options = {});
+// Flies `settings`, which must outlive the call. `observer` may be null.
+[[nodiscard]] FlightResult fly(const FlightSettings& settings, TrajectoryObserver* observer,
+                               const FlightOptions& options = {});
 
-// Flies on from `from` with `deck`, which must outlive the result's use of the checkpoint's
-// deck: the phases flown before the checkpoint keep referring to the deck they were built from.
-[[nodiscard]] FlightResult resume(const FlightCheckpoint& from, const input::Deck& deck, TrajectoryObserver* observer,
-                                  const FlightOptions& options = {});
-
-// Of a flight's checkpoints (in the order taken), the latest before which input `input` of
-// event `event_number` cannot have acted: the event's first occurrence, where its phase starts,
-// for the inputs of its phase; for its criterion inputs (VALUE, CRTOL, REPVAL, REPINC, REPNUM:
-// when it occurs), the first occurrence of the primary event before it, from which it is
-// watched. Null when there is none (the inputs of event 1, an event that did not occur): fly
-// from the start.
-[[nodiscard]] const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoints,
-                                                   const input::Deck& deck, double event_number, input::InputId input);
-
-// The columns of trajectory.csv: every variable of every phase's print list (PRNT), in the order
-// of first appearance, so a print list that changes at an event adds columns rather than
-// reshuffling them.
-[[nodiscard]] std::vector<VariableId> print_columns(const input::Deck& deck);
+// Flies on from `from` with `settings` (of the same structure as the flight's), which must
+// outlive the call. A settings change that acted before the checkpoint is not seen.
+[[nodiscard]] FlightResult resume(const FlightCheckpoint& from, const FlightSettings& settings,
+                                  TrajectoryObserver* observer, const FlightOptions& options = {});
 
 }  // namespace openpost::sim

@@ -78,9 +78,15 @@ inline constexpr MessageSpec mass_change_invalid{
     "SIM_MASS_CHANGE_INVALID", Severity::error,
     "the mass change or impulse at event {0} (t = {1} s) is impossible: {2}"};
 
+// {0} phase's event, {1} t (s), {2} the event
+inline constexpr MessageSpec no_transition{
+    "SIM_NO_TRANSITION", Severity::error,
+    "in the phase of event {0} at t = {1} s event {2} occurred, but the flight's settings do not say which phase "
+    "it starts there (FlightSettings::transitions)"};
+
 inline constexpr std::array all_messages{
     abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps, table_reads_forces,
-    derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid,
+    derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid, no_transition,
 };
 
 }  // namespace openpost::sim::messages

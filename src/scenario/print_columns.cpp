@@ -2,9 +2,9 @@
 #include <algorithm>
 
 #include "openpost/input/schema.hpp"
-#include "openpost/sim/flight.hpp"
+#include "openpost/scenario/flight_settings.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
 std::vector<VariableId> print_columns(const input::Deck& deck) {
   std::vector<VariableId> columns;
@@ -17,4 +17,4 @@ std::vector<VariableId> print_columns(const input::Deck& deck) {
   return columns;
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

@@ -3,11 +3,11 @@
 #include <array>
 
 #include "openpost/input/schema.hpp"
-#include "openpost/sim/flight.hpp"
+#include "openpost/scenario/flight_settings.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
-const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoints, const input::Deck& deck,
+const sim::FlightCheckpoint* resume_point(std::span<const sim::FlightCheckpoint> checkpoints, const input::Deck& deck,
                                      double event_number, input::InputId input) {
   using input::input_id;
   constexpr std::array kCriterionInputs = {input_id("VALUE"), input_id("CRTOL"), input_id("REPVAL"),
@@ -21,11 +21,11 @@ const FlightCheckpoint* resume_point(std::span<const FlightCheckpoint> checkpoin
     if (primary == nullptr || primary == &deck.phases.front()) return nullptr;
     at = primary->event_number;
   }
-  for (const FlightCheckpoint& c : checkpoints) {
+  for (const sim::FlightCheckpoint& c : checkpoints) {
     const std::vector<double>& numbers = c.event_numbers();
     if (std::find(numbers.begin(), numbers.end(), at) != numbers.end()) return &c;
   }
   return nullptr;
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

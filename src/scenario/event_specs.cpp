@@ -3,7 +3,7 @@
 #include "openpost/events/criterion_tolerance.hpp"
 #include "openpost/input/schema.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
 
 using input::input_id;
@@ -62,4 +62,4 @@ std::vector<events::EventSpec> event_specs(const input::Deck& deck) {
   return specs;
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

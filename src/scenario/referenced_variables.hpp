@@ -8,9 +8,9 @@
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
 // Each once, in no particular order.
 [[nodiscard]] std::vector<VariableId> referenced_variables(const input::Deck& deck);
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

@@ -9,7 +9,7 @@
 #include "openpost/orbit/state_from_orbit.hpp"
 #include "openpost/sim/messages.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
 
 using input::input_id;
@@ -70,7 +70,7 @@ orbit::CartesianState orbit_state(const dynamics::FlightModel& model, double per
 
 // The wind at r_I relative to the planet (G frame), for the atmosphere-relative option: the
 // phase's wind at the value its argument has there with the vehicle at rest on the planet.
-Vec3 wind_at(const PhaseSetup& setup, const Vec3& r_I) {
+Vec3 wind_at(const sim::PhaseSettings& setup, const Vec3& r_I) {
   const dynamics::FlightModel& model = setup.model;
   if (model.wind.calm()) return Vec3::Zero();
   std::vector<double> x(dynamics::state_size(model.integrands.size(), model.auxiliary.target_vehicle), 0.0),
@@ -101,7 +101,7 @@ orbit::CartesianState target_state(const input::TargetStart& start, const dynami
 
 }  // namespace
 
-std::vector<double> initial_state(const input::InputSet& in, const PhaseSetup& setup) {
+std::vector<double> initial_state(const input::InputSet& in, const sim::PhaseSettings& setup) {
   const dynamics::FlightModel& model = setup.model;
   const double omega = model.planet.rotation_rate_rad_s;
   Vec3 r_I, v_I;
@@ -132,4 +132,4 @@ std::vector<double> initial_state(const input::InputSet& in, const PhaseSetup& s
   return x;
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

@@ -4,7 +4,7 @@
 
 #include "openpost/input/schema.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
 
 void collect(const input::InputSet& inputs, std::vector<VariableId>& out) {
@@ -33,4 +33,4 @@ std::vector<VariableId> referenced_variables(const input::Deck& deck) {
   return variables;
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

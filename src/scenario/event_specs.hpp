@@ -7,8 +7,8 @@
 #include "openpost/events/event_spec.hpp"
 #include "openpost/input/deck.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
 [[nodiscard]] std::vector<events::EventSpec> event_specs(const input::Deck& deck);
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

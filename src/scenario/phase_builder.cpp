@@ -1,4 +1,4 @@
-#include "phase_setup.hpp"
+#include "phase_builder.hpp"
 
 #include <fmt/format.h>
 
@@ -18,14 +18,15 @@
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/planet/gravity_field.hpp"
 #include "openpost/sim/messages.hpp"
-#include "steering_setup.hpp"
-#include "trim_setup.hpp"
+#include "steering_builder.hpp"
+#include "trim_builder.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
 
 using input::input_id;
-
+using sim::IntegratorKind;
+namespace messages = sim::messages;
 using messages::number_text;
 
 std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, const input::InputSet& inputs,
@@ -71,14 +72,27 @@ std::vector<TableRead> table_reads(const dynamics::FlightModel& model) {
 
 // The coefficient and engine tables are evaluated before the forces: none may take a force or
 // acceleration (they are computed from the tables themselves).
-bool check_table_arguments(std::span<const TableRead> reads, const input::Phase& phase, Diagnostics& out) {
+std::string name_of(const vehicle::CoefficientTable& table) {
+  return std::visit([](const auto& t) { return std::string(t.name()); }, table.table);
+}
+
+// Where a problem of a model reading `v` is reported: at the first table that reads it (its
+// $TABLE group), else at the phase's group.
+SourceLoc reader_loc(const input::Deck& deck, std::span<const TableRead> reads, VariableId v, const input::Phase& phase) {
+  for (const TableRead& read : reads)
+    if (read.variable == v)
+      if (const input::DeckTable* table = deck.find_table(name_of(*read.table))) return table->spec.loc;
+  return phase.loc;
+}
+
+bool check_table_arguments(const input::Deck& deck, std::span<const TableRead> reads, const input::Phase& phase,
+                           Diagnostics& out) {
   bool ok = true;
   for (const TableRead& read : reads)
     if (variable_info(read.variable).category == "forces") {
-      Diagnostic d = make_diagnostic(messages::table_reads_forces,
-                                     std::visit([](const auto& t) { return t.name(); }, read.table->table),
+      Diagnostic d = make_diagnostic(messages::table_reads_forces, name_of(*read.table),
                                      variable_info(read.variable).name, number_text(phase.event_number));
-      d.loc = phase.loc;
+      d.loc = reader_loc(deck, reads, read.variable, phase);
       out.add(std::move(d));
       ok = false;
     }
@@ -111,8 +125,8 @@ bool computed_late(VariableId v, const dynamics::AuxiliaryGroups& g) {
 // evaluate_auxiliary when it reads one of those. False (with the problem in `out`) when a model
 // reads a variable computed after it, or anything reads an attitude rate (computed by flying the
 // derivative itself).
-bool set_derivative_needs(dynamics::FlightModel& model, std::span<const TableRead> tables, const input::Phase& phase,
-                          Diagnostics& out) {
+bool set_derivative_needs(const input::Deck& deck, dynamics::FlightModel& model, std::span<const TableRead> tables,
+                          const input::Phase& phase, Diagnostics& out) {
   const std::vector<VariableId> models = model_reads(model, tables);
   std::vector<VariableId> reads = models;
   std::ranges::copy(model.integrands, std::back_inserter(reads));
@@ -127,7 +141,7 @@ bool set_derivative_needs(dynamics::FlightModel& model, std::span<const TableRea
   const auto refuse = [&](VariableId v, std::string_view reader, std::string_view why) {
     Diagnostic d = make_diagnostic(messages::derivative_reads_auxiliary, variable_info(v).name,
                                    number_text(phase.event_number), reader, why);
-    d.loc = phase.loc;
+    d.loc = reader_loc(deck, tables, v, phase);
     out.add(std::move(d));
     ok = false;
   };
@@ -155,10 +169,8 @@ bool set_derivative_needs(dynamics::FlightModel& model, std::span<const TableRea
 // flight-wide shadow radius, target vehicle and, when the phase computes its group (`sun`; EPOCH
 // costs ERFA's models of the Earth and Sun), the Sun, of the first event's inputs.
 dynamics::AuxiliaryModels auxiliary_models(const input::Deck& deck, const input::InputSet& inputs,
-                                           const planet::Spheroid& spheroid, const dynamics::RangeOrigin& range,
-                                           bool sun) {
-  dynamics::AuxiliaryModels models;
-  models.range = range;
+                                           const planet::Spheroid& spheroid, bool sun) {
+  dynamics::AuxiliaryModels models;  // models.range: the flight's, when the phase starts
   const input::TrackingStations stations = input::tracking_stations(inputs);
   for (std::size_t i = 0; i < stations.size(); ++i)
     if (stations[i]) models.stations[i] = auxiliary::make_station_site(spheroid, *stations[i]);
@@ -193,7 +205,8 @@ bool check_laplace(const dynamics::FlightModel& model, const input::Phase& phase
   else if (model.hold_down != dynamics::HoldDown::none) extra = "a launch hold-down (HOLDDN)";
   if (extra.empty()) return true;
   Diagnostic d = make_diagnostic(messages::laplace_not_coasting, number_text(phase.event_number), extra);
-  d.loc = phase.loc;
+  const input::InputValue* integ = phase.inputs.find(input_id("INTEG"));
+  d.loc = integ ? integ->loc : phase.loc;
   out.add(std::move(d));
   return false;
 }
@@ -215,9 +228,8 @@ std::vector<VariableId> variables_of(const input::InputSet& inputs, input::Input
 
 }  // namespace
 
-std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phase& phase, double start_time_s,
-                                      const dynamics::RangeOrigin& range, std::span<const VariableId> referenced,
-                                      Diagnostics& out) {
+std::optional<sim::PhaseSettings> build_phase(const input::Deck& deck, const input::Phase& phase,
+                                              std::span<const VariableId> referenced, Diagnostics& out) {
   const input::InputSet& inputs = phase.inputs;
   const std::size_t errors_before = out.error_count();
   const std::optional<input::EnvironmentSettings> environment = input::environment_settings(deck, phase, out);
@@ -234,7 +246,8 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
   }
   if (!environment || !aero || !engines || !heat || !balance || !wind || !air || out.error_count() > errors_before) return std::nullopt;
 
-  PhaseSetup setup{
+  sim::PhaseSettings setup{
+      .event_number = phase.event_number,
       .model = dynamics::FlightModel{
           .planet = environment->planet,
           .spheroid = planet::Spheroid(environment->planet),
@@ -261,7 +274,7 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
           .derivative_needs_aerodynamic_angles = false,
           .derivative_needs_euler_angles = false,
           .row_auxiliary = dynamics::AuxiliaryGroups::every_row(),
-          .phase_start_time_s = start_time_s,
+          .phase_start_time_s = 0.0,  // the flight's, when the phase starts
           .auxiliary = {},
       },
       .integrator = integrator_of(inputs),
@@ -280,14 +293,14 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
       .steering_start = {},
   };
   const std::vector<TableRead> reads = table_reads(setup.model);
-  if (!check_table_arguments(reads, phase, out)) return std::nullopt;
+  if (!check_table_arguments(deck, reads, phase, out)) return std::nullopt;
   dynamics::FlightModel& model = setup.model;
-  const std::optional<SteeringStart> steering = build_steering(deck, phase, model, out);
+  const std::optional<sim::SteeringStart> steering = build_steering(deck, phase, model, out);
   if (!steering) return std::nullopt;
-  if (!set_derivative_needs(model, reads, phase, out)) return std::nullopt;
+  if (!set_derivative_needs(deck, model, reads, phase, out)) return std::nullopt;
   if (setup.integrator == IntegratorKind::laplace && !check_laplace(model, phase, out)) return std::nullopt;
   for (VariableId v : referenced) model.row_auxiliary |= dynamics::auxiliary_groups_of(model, v);
-  model.auxiliary = auxiliary_models(deck, inputs, model.spheroid, range,
+  model.auxiliary = auxiliary_models(deck, inputs, model.spheroid,
                                      model.row_auxiliary.sun || model.derivative_late_auxiliary.sun);
   setup.steering_start = *steering;
   // User integrals over a phase (INTGSP = 'PHASE') start again after each event.
@@ -296,4 +309,4 @@ std::optional<PhaseSetup> build_phase(const input::Deck& deck, const input::Phas
   return setup;
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

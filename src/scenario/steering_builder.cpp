@@ -1,4 +1,4 @@
-#include "steering_setup.hpp"
+#include "steering_builder.hpp"
 
 #include <fmt/format.h>
 
@@ -19,10 +19,12 @@
 #include "openpost/planet/geodetic.hpp"
 #include "openpost/sim/messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
-#include "acceleration_steering_setup.hpp"
+#include "acceleration_steering_builder.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
+
+namespace messages = sim::messages;
 
 using guidance::AngleSet;
 using guidance::ChannelLaw;
@@ -83,16 +85,6 @@ std::array<std::size_t, 3> set_channels(AngleSet set) {
   return {0, 1, 2};
 }
 
-// The output variables of each set's angles, in its order.
-std::array<VariableId, 3> set_angle_variables(AngleSet set) {
-  switch (set) {
-    case AngleSet::aerodynamic: return {variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
-    case AngleSet::inertial_euler: return {variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
-    case AngleSet::relative_euler: return {variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
-  }
-  return {};
-}
-
 // Variables computed before the attitude in the equations of motion, or auxiliary outputs of the
 // state (docs/simulation.md section 1): what a steering law may take.
 bool computed_before_attitude(VariableId v) {
@@ -113,9 +105,9 @@ class SteeringBuilder {
   SteeringBuilder(const input::Deck& deck, const input::Phase& phase, Diagnostics& out)
       : deck_(deck), phase_(phase), inputs_(phase.inputs), out_(out) {}
 
-  std::optional<SteeringStart> build(dynamics::FlightModel& model) {
+  std::optional<sim::SteeringStart> build(dynamics::FlightModel& model) {
     const std::string option = inputs_.text(input::input_id("STEER")).value_or("AERO");
-    SteeringStart start;
+    sim::SteeringStart start;
     if (option == "RATES") {
       model.steering = rate_steering(start);
       for (const Channel& c : channels()) unused_channel(c, "STEER = 'RATES' steers by body rates");
@@ -143,8 +135,10 @@ class SteeringBuilder {
   // Whether the event's own group set element `e` of `id`.
   [[nodiscard]] bool set_here(InputId id, std::size_t e = 1) const { return phase_.own_inputs.element(id, e) != nullptr; }
 
-  void report(Diagnostic d) {
-    d.loc = phase_.loc;
+  // At the input `at` names (its own line:column), else at the phase's group.
+  void report(Diagnostic d, std::optional<InputId> at = std::nullopt) {
+    const input::InputValue* value = at ? inputs_.find(*at) : nullptr;
+    d.loc = value ? value->loc : phase_.loc;
     out_.add(std::move(d));
     ok_ = false;
   }
@@ -166,7 +160,8 @@ class SteeringBuilder {
       if (value->elements[e - 1])
         report(make_diagnostic(messages::steering_input_unused,
                                value->elements.size() > 1 ? fmt::format("{}({})", name, e) : std::string(name),
-                               number_text(phase_.event_number), reason(why)));
+                               number_text(phase_.event_number), reason(why)),
+               id);
   }
 
   // A channel the steering does not use: none of its law's inputs may be set in the group (its
@@ -178,7 +173,8 @@ class SteeringBuilder {
     for (std::size_t e = 2; e <= 4; ++e)
       if (set_here(c.id("PC"), e))
         report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
-                               number_text(phase_.event_number), reason(why)));
+                               number_text(phase_.event_number), reason(why)),
+               c.id("PC"));
   }
 
   // Reports a law argument computed after the attitude.
@@ -186,7 +182,8 @@ class SteeringBuilder {
     const std::optional<VariableId> v = inputs_.variable(id);
     if (v && !computed_before_attitude(*v)) {
       report(make_diagnostic(messages::steering_reads_late_variable, input::input_spec(id).name,
-                             variable_info(*v).name, number_text(phase_.event_number)));
+                             variable_info(*v).name, number_text(phase_.event_number)),
+             id);
       return std::nullopt;
     }
     return v;
@@ -198,7 +195,8 @@ class SteeringBuilder {
     if (set_here(c.id("PC"), 1)) {
       if (c.constant && set_here(*c.constant))
         report(make_diagnostic(messages::steering_input_unused, input::input_spec(*c.constant).name,
-                               number_text(phase_.event_number), fmt::format("{}PC(1) sets the same constant", c.prefix)));
+                               number_text(phase_.event_number), fmt::format("{}PC(1) sets the same constant", c.prefix)),
+               *c.constant);
       return *inputs_.real(c.id("PC"), 1);
     }
     if (c.constant && set_here(*c.constant)) return *inputs_.real(*c.constant);
@@ -220,13 +218,15 @@ class SteeringBuilder {
         for (std::size_t e = 2; e <= 4; ++e)
           if (set_here(c.id("PC"), e))
             report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
-                                   number_text(phase_.event_number), why()));
+                                   number_text(phase_.event_number), why()),
+                   c.id("PC"));
     };
     if (law == "TABLE") {
       not_for({"PCV", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"});
       if (set_here(c.id("PC"), 1))
         report(make_diagnostic(messages::steering_input_unused, c.prefix + "PC(1)", number_text(phase_.event_number),
-                               fmt::format("the {} channel's law is TABLE ({}LAW)", c.label, c.prefix)));
+                               fmt::format("the {} channel's law is TABLE ({}LAW)", c.label, c.prefix)),
+               c.id("PC"));
       return table_law(c);
     }
     if (law == "LINEAR") {
@@ -319,7 +319,7 @@ class SteeringBuilder {
     return law;
   }
 
-  guidance::RateSteering rate_steering(SteeringStart& start) {
+  guidance::RateSteering rate_steering(sim::SteeringStart& start) {
     guidance::RateSteering steering;
     steering.option = static_cast<std::size_t>(inputs_.integer(input::input_id("RATOPT")).value_or(1));
     // The six rate polynomials in the order of guidance::given_rates; those the option does not
@@ -364,9 +364,9 @@ class SteeringBuilder {
                              number_text(phase_.event_number),
                              "the initial attitude of rate steering is given by the inertial Euler angles ROLPC(1), "
                              "YAWPC(1), PITPC(1) too: give one set"));
-    start.quaternion = inertial      ? QuaternionStart::inertial
-                       : aerodynamic ? QuaternionStart::aerodynamic
-                                     : QuaternionStart::current;
+    start.quaternion = inertial      ? sim::QuaternionStart::inertial
+                       : aerodynamic ? sim::QuaternionStart::aerodynamic
+                                     : sim::QuaternionStart::current;
     if (inertial) start.initial_angles = {angle(channels()[3]), angle(channels()[4]), angle(channels()[5])};
     if (aerodynamic) start.initial_angles = {angle(channels()[0]), angle(channels()[1]), angle(channels()[2])};
     return steering;
@@ -378,23 +378,6 @@ class SteeringBuilder {
   Diagnostics& out_;
   bool ok_ = true;
 };
-
-// [IL] of Eq. III-2 at the launch point: the geodetic latitude and longitude of event 1's position
-// unless LATL and LONL say otherwise (E and I coincide at t = 0), azimuth AZL.
-Mat3 launch_frame(const input::Deck& deck, const planet::Spheroid& spheroid, const Vec3& initial_position_E_m) {
-  const input::InputSet& first = deck.phases.front().inputs;
-  const planet::GeodeticPosition launch = planet::geodetic_from_r_E(spheroid, initial_position_E_m);
-  const double lat = first.real(input::input_id("LATL")).value_or(launch.lat_rad);
-  const double lon = first.real(input::input_id("LONL")).value_or(launch.lon_rad);
-  return math::make_C_LI(lat, lon, first.real(input::input_id("AZL")).value_or(0.0));
-}
-
-// The constant term of a law that has one (c0 of Eq. V-62, c1 of Eq. V-65).
-double* constant_of(ChannelLaw& law) {
-  if (auto* p = std::get_if<guidance::PolynomialLaw>(&law)) return &p->coefficients[0];
-  if (auto* f = std::get_if<guidance::FeedbackLaw>(&law)) return &f->nominal_rad;
-  return nullptr;
-}
 
 }  // namespace
 
@@ -413,71 +396,14 @@ std::vector<VariableId> variables_read_by(const guidance::Steering& steering) {
   return reads;
 }
 
-std::optional<SteeringStart> build_steering(const input::Deck& deck, const input::Phase& phase,
+std::optional<sim::SteeringStart> build_steering(const input::Deck& deck, const input::Phase& phase,
                                             dynamics::FlightModel& model, Diagnostics& out) {
-  std::optional<SteeringStart> start = SteeringBuilder(deck, phase, out).build(model);
+  std::optional<sim::SteeringStart> start = SteeringBuilder(deck, phase, out).build(model);
   std::optional<std::array<VariableId, 3>> channel_variables;
   if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering))
-    channel_variables = set_angle_variables(angular->set);
+    channel_variables = guidance::angle_variables(angular->set);
   if (!build_acceleration_steering(deck, phase, channel_variables, model, out)) return std::nullopt;
   return start;
 }
 
-std::optional<Diagnostic> start_steering(const input::Deck& deck, const SteeringStart& start,
-                                         dynamics::FlightModel& model, double event_number,
-                                         const Vec3& initial_position_E_m, const VariableValues* previous, double t,
-                                         std::span<double> x) {
-  model.C_LI = launch_frame(deck, model.spheroid, initial_position_E_m);
-  // The values at the start with the new phase's models: what the laws' arguments are there.
-  VariableValues at_start;
-  std::vector<double> dxdt(x.size(), 0.0);
-  dynamics::evaluate_all(model, t, x, dxdt, at_start);
-  if (auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
-    const std::array<VariableId, 3> angles = set_angle_variables(angular->set);
-    for (std::size_t k = 0; k < 3; ++k) {
-      ChannelLaw& law = angular->channels[k];
-      const double carried_angle = previous ? (*previous)[angles[k]] : 0.0;
-      if (auto* linear = std::get_if<guidance::PiecewiseLinearLaw>(&law)) {
-        linear->start_argument = at_start[linear->argument];
-        if (start.carried[k]) linear->start_angle_rad = carried_angle;
-        if (linear->start_argument == linear->end_argument)
-          return make_diagnostic(messages::steering_event_already_met, number_text(event_number),
-                                 linear->start_argument, variable_info(linear->argument).name);
-        continue;
-      }
-      double* constant = constant_of(law);
-      if (!start.carried[k] || !constant || !previous) continue;
-      // Carried: the constant that makes the angle continue from its value at the event.
-      *constant = 0.0;
-      *constant = carried_angle - guidance::commanded_angle(law, at_start);
-    }
-    guidance::remember_constant_angles(*angular);
-    return std::nullopt;
-  }
-  math::Quaternion q;  // rate steering: the initial quaternion (Eqs. V-42 to V-44)
-  const std::array<double, 3>& a = start.initial_angles;
-  switch (start.quaternion) {
-    case QuaternionStart::inertial:
-      q = math::quaternion_from_inertial_euler({.roll_rad = a[0], .yaw_rad = a[1], .pitch_rad = a[2]});
-      break;
-    case QuaternionStart::aerodynamic:
-      q = math::quaternion_from_aerodynamic({.bank_rad = a[2], .sideslip_rad = a[1], .attack_rad = a[0]},
-                                            at_start[variable_id("AZVELA")], at_start[variable_id("GAMMAA")],
-                                            math::make_C_GI(dynamics::position_I(x)), model.C_LI);
-      break;
-    case QuaternionStart::current:
-    case QuaternionStart::none:
-      q = previous ? math::quaternion_from_inertial_euler({.roll_rad = (*previous)[variable_id("ROLI")],
-                                                           .yaw_rad = (*previous)[variable_id("YAWI")],
-                                                           .pitch_rad = (*previous)[variable_id("PITI")]})
-                   : math::Quaternion{};
-      break;
-  }
-  x[dynamics::kQuaternionIndex] = q.e0;
-  x[dynamics::kQuaternionIndex + 1] = q.e1;
-  x[dynamics::kQuaternionIndex + 2] = q.e2;
-  x[dynamics::kQuaternionIndex + 3] = q.e3;
-  return std::nullopt;
-}
-
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

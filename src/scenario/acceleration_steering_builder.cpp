@@ -1,4 +1,4 @@
-#include "acceleration_steering_setup.hpp"
+#include "acceleration_steering_builder.hpp"
 
 #include <fmt/format.h>
 
@@ -9,8 +9,10 @@
 #include "openpost/sim/messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
+
+namespace messages = sim::messages;
 
 using guidance::ControlKind;
 using guidance::kMaxSteeringEquations;
@@ -151,4 +153,4 @@ bool build_acceleration_steering(const input::Deck& deck, const input::Phase& ph
   return Builder(deck, phase, out).build(channel_variables, model);
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

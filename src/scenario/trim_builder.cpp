@@ -1,11 +1,11 @@
-#include "trim_setup.hpp"
+#include "trim_builder.hpp"
 
 #include <string>
 
 #include "openpost/input/deck_tables.hpp"
 #include "openpost/input/schema.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 namespace {
 
 using input::input_id;
@@ -42,4 +42,4 @@ std::optional<vehicle::TrimModel> trim(const input::Deck& deck, const input::Inp
   return vehicle::make_trim(settings, aero, propulsion, out);
 }
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

@@ -10,7 +10,7 @@
 #include "openpost/dynamics/flight_model.hpp"
 #include "openpost/input/deck.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
 // Sets model.acceleration_steering (count 0 unless GASTR). `channel_variables` are the outputs of
 // the phase's angle set in channel order (ALPHA BETA BNKANG, ...), none under rate steering. Every
@@ -19,4 +19,4 @@ namespace openpost::sim {
                                                const std::optional<std::array<VariableId, 3>>& channel_variables,
                                                dynamics::FlightModel& model, Diagnostics& out);
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

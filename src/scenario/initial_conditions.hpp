@@ -6,12 +6,12 @@
 #include <vector>
 
 #include "openpost/input/deck.hpp"
-#include "phase_setup.hpp"
+#include "openpost/sim/flight_settings.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
 // x at t = 0 (state_layout.hpp), integrals 0. Throws DiagnosticError (SIM_INITIAL_STATE) when no
 // state has those inputs.
-[[nodiscard]] std::vector<double> initial_state(const input::InputSet& first_event, const PhaseSetup& setup);
+[[nodiscard]] std::vector<double> initial_state(const input::InputSet& first_event, const sim::PhaseSettings& setup);
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario

@@ -12,10 +12,10 @@
 #include "openpost/vehicle/propulsion.hpp"
 #include "openpost/vehicle/trim.hpp"
 
-namespace openpost::sim {
+namespace openpost::scenario {
 
 [[nodiscard]] std::optional<vehicle::TrimModel> trim(const input::Deck& deck, const input::InputSet& inputs,
                                                      const vehicle::AerodynamicsModel& aero,
                                                      const vehicle::PropulsionModel& propulsion, Diagnostics& out);
 
-}  // namespace openpost::sim
+}  // namespace openpost::scenario
