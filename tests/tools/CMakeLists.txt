@@ -83,6 +83,17 @@ openpost_cli_test(check_late_output 2
   check ${run_decks}/table_reads_velocity_margin.deck)
 openpost_cli_test(run_late_output 2 "SIM_MODEL_READS_LATE_OUTPUT.*nothing was run, nothing was written"
   run ${run_decks}/table_reads_velocity_margin.deck -o ${run_dir}/table_reads_velocity_margin)
+# Issue 18: what `run` once refused in flight (exit 4, outputs written) `check` refuses first, at
+# the offending input: an input the phase's steering does not use, and a phase that only an order
+# of the events other than the deck's builds (a roving event after the primary event past it).
+openpost_cli_test(check_unused_steering_input 2
+  "rate_option_unused_input.deck:10:46: error: WXPC is set in the group of event 2, but rate steering option 2 \\(RATOPT\\) does not take it \\[SIM_STEERING_INPUT_UNUSED\\]"
+  check ${run_decks}/rate_option_unused_input.deck)
+openpost_cli_test(run_unused_steering_input 2 "SIM_STEERING_INPUT_UNUSED.*nothing was run, nothing was written"
+  run ${run_decks}/rate_option_unused_input.deck -o ${run_dir}/rate_option_unused_input)
+openpost_cli_test(check_roving_event_phase 2
+  "roving_event_laplace_zonal.deck:10:67: error: INTEG = 'LAPLACE' in the phase of event 2 .*\\[SIM_LAPLACE_NOT_COASTING\\]"
+  check ${run_decks}/roving_event_laplace_zonal.deck)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 1.5 s: table 'CD': argument MACH"
