@@ -7,6 +7,7 @@
 #include <string>
 
 #include "deck_builder.hpp"
+#include "choices.hpp"
 #include "openpost/auxiliary/epoch.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/input/schema.hpp"
@@ -25,8 +26,7 @@ auxiliary::RangeReferenceSettings range_reference_settings(const Deck& deck) {
   const InputSet& first = deck.phases.front().inputs;
   auxiliary::RangeReferenceSettings settings;
   settings.event_number = first.real(input_id("RNGEVT")).value_or(deck.phases.front().event_number);
-  if (first.text(input_id("RNGREF")).value_or("PLANET") == "INERTIAL")
-    settings.frame = auxiliary::RangeReferenceFrame::inertial;
+  settings.frame = choice(first, input_id("RNGREF"), choices::kRangeReferenceFrames);
   settings.heading_rad = first.real(input_id("RNGAZ"));
   return settings;
 }
@@ -40,8 +40,8 @@ TrackingStations tracking_stations(const InputSet& inputs) {
     stations[i] = auxiliary::TrackingStation{
         .geodetic_lat_rad = lat.value_or(0.0),
         .lon_rad = lon.value_or(0.0),
-        .height_m = inputs.real(input_id("TRKHT"), i + 1).value_or(0.0),
-        .elevation_mask_rad = inputs.real(input_id("TKMASK"), i + 1).value_or(0.0),
+        .height_m = inputs.real_or_default(input_id("TRKHT"), i + 1),
+        .elevation_mask_rad = inputs.real_or_default(input_id("TKMASK"), i + 1),
     };
   }
   return stations;
@@ -79,10 +79,10 @@ std::optional<TargetStart> target_start(const InputSet& first_event) {
   return TargetOrbit{
       .perigee_altitude_m = *perigee,
       .apogee_altitude_m = first_event.real(input_id("ALTAT")).value_or(*perigee),
-      .inclination_rad = first_event.real(input_id("INCT")).value_or(0.0),
-      .lan_rad = first_event.real(input_id("LANT")).value_or(0.0),
-      .arg_perigee_rad = first_event.real(input_id("ARGPT")).value_or(0.0),
-      .true_anomaly_rad = first_event.real(input_id("TRUANT")).value_or(0.0),
+      .inclination_rad = first_event.real_or_default(input_id("INCT")),
+      .lan_rad = first_event.real_or_default(input_id("LANT")),
+      .arg_perigee_rad = first_event.real_or_default(input_id("ARGPT")),
+      .true_anomaly_rad = first_event.real_or_default(input_id("TRUANT")),
   };
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <stdexcept>
 
 #include "input_reference.hpp"
 #include "openpost/core/text.hpp"
@@ -66,6 +67,26 @@ std::optional<T> InputSet::typed(InputId id, std::size_t element) const {
   if (const std::optional<Scalar>& d = default_of(id))
     if (const auto* x = std::get_if<T>(&*d)) return *x;
   return std::nullopt;
+}
+
+const std::optional<Scalar>& catalog_default(InputId id) { return default_of(id); }
+
+template <typename T>
+T InputSet::typed_or_default(InputId id, std::size_t element) const {
+  if (const Scalar* s = this->element(id, element))
+    if (const auto* x = std::get_if<T>(s)) return *x;
+  if (const std::optional<Scalar>& d = default_of(id))
+    if (const auto* x = std::get_if<T>(&*d)) return *x;
+  throw std::logic_error("input " + std::string(input_spec(id).name) + " has no default in the catalog");
+}
+
+double InputSet::real_or_default(InputId id, std::size_t element) const { return typed_or_default<double>(id, element); }
+std::int64_t InputSet::integer_or_default(InputId id, std::size_t element) const {
+  return typed_or_default<std::int64_t>(id, element);
+}
+bool InputSet::logical_or_default(InputId id, std::size_t element) const { return typed_or_default<bool>(id, element); }
+std::string InputSet::text_or_default(InputId id, std::size_t element) const {
+  return typed_or_default<std::string>(id, element);
 }
 
 std::optional<double> InputSet::real(InputId id, std::size_t element) const { return typed<double>(id, element); }

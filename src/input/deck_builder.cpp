@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "openpost/input/deck_messages.hpp"
+#include "choices.hpp"
 #include "openpost/input/environment_settings.hpp"
 
 namespace openpost::input {
@@ -20,13 +21,7 @@ constexpr InputId kRepeatCount = input_id("REPNUM");
 constexpr InputId kRepeatValues = input_id("REPVAL");
 constexpr InputId kFinalEvent = input_id("FESN");
 
-EventType event_type_of(const InputSet& values) {
-  const std::string t = values.text(kEventType).value_or("PRIMARY");
-  if (t == "SECONDARY") return EventType::secondary;
-  if (t == "ROVING") return EventType::roving;
-  if (t == "REPEATING") return EventType::repeating;
-  return EventType::primary;
-}
+EventType event_type_of(const InputSet& values) { return choice(values, kEventType, choices::kEventTypes); }
 
 const SourceLoc& loc_of(const BoundGroup& g, InputId id) {
   const InputValue* v = g.values.find(id);

@@ -33,7 +33,7 @@ class Builder {
   Builder(const Deck& deck, const Phase& phase, Diagnostics& out) : deck_(deck), phase_(phase), out_(out) {}
 
   planet::PlanetConstants planet() {
-    planet::PlanetConstants c = *planet::planet_preset(phase_.inputs.text(input_id("PLANET")).value_or("FISHER1960"));
+    planet::PlanetConstants c = *planet::planet_preset(phase_.inputs.text_or_default(input_id("PLANET")));
     const auto override_with = [&](InputId id, double& field) {
       if (const auto v = phase_.inputs.real(id)) field = *v;
     };
@@ -52,11 +52,11 @@ class Builder {
   }
 
   planet::GravitySettings gravity() {
-    return *planet::gravity_settings_named(phase_.inputs.text(input_id("GRAV")).value_or("J2"));
+    return *planet::gravity_settings_named(phase_.inputs.text_or_default(input_id("GRAV")));
   }
 
   atmosphere::AtmosphereSettings atmosphere() {
-    const std::string name = phase_.inputs.text(input_id("ATMOS")).value_or("US1962");
+    const std::string name = phase_.inputs.text_or_default(input_id("ATMOS"));
     Diagnostics ignored;  // the name is one of the schema's choices, which are the model's names
     atmosphere::AtmosphereSettings s = *atmosphere::atmosphere_settings_for(name, ignored);
     if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s))

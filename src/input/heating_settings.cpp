@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "deck_builder.hpp"
+#include "choices.hpp"
 #include "openpost/input/deck_tables.hpp"
 #include "openpost/input/schema.hpp"
 
@@ -15,12 +16,7 @@ namespace openpost::input {
 namespace {
 
 vehicle::HeatRateOption option_of(const InputSet& inputs) {
-  const std::string name = inputs.text(input_id("HEATOP")).value_or("NONE");
-  for (vehicle::HeatRateOption option :
-       {vehicle::HeatRateOption::chapman, vehicle::HeatRateOption::table, vehicle::HeatRateOption::modified_chapman,
-        vehicle::HeatRateOption::turbulent, vehicle::HeatRateOption::centerline})
-    if (name == vehicle::heat_rate_option_name(option)) return option;
-  return vehicle::HeatRateOption::none;
+  return choice(inputs, input_id("HEATOP"), choices::kHeatRateOptions);
 }
 
 std::array<double, vehicle::kHeatingPanelCount> panel_values(const InputSet& inputs, InputId id) {
@@ -36,8 +32,8 @@ vehicle::HeatingSettings heating_settings(const Deck& deck, const InputSet& inpu
   vehicle::HeatingSettings settings;
   settings.option = option_of(inputs);
   settings.nose_radius_m = inputs.real(input_id("RNOSE")).value_or(settings.nose_radius_m);
-  settings.reference.density_kg_m3 = inputs.real(input_id("RHOHT")).value_or(settings.reference.density_kg_m3);
-  settings.reference.speed_m_s = inputs.real(input_id("VCHT")).value_or(settings.reference.speed_m_s);
+  settings.reference.density_kg_m3 = inputs.real_or_default(input_id("RHOHT"));
+  settings.reference.speed_m_s = inputs.real_or_default(input_id("VCHT"));
   settings.heat_rate_tables = tables_named(deck, inputs, input_id("HEATT"));
   settings.factor_tables = tables_named(deck, inputs, input_id("HFACT"));
   settings.panel_heat_ratios = panel_values(inputs, input_id("HRATIO"));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "deck_builder.hpp"
+#include "choices.hpp"
 #include "openpost/input/deck_tables.hpp"
 #include "openpost/input/schema.hpp"
 
@@ -23,27 +24,26 @@ const InputValue* engine_data(const InputSet& inputs, std::size_t i) {
 
 vehicle::PropulsionSettings propulsion_settings(const Deck& deck, const InputSet& inputs) {
   vehicle::PropulsionSettings settings;
-  settings.throttle = inputs.real(input_id("ETA")).value_or(1.0);
+  settings.throttle = inputs.real_or_default(input_id("ETA"));
   settings.throttle_table = table_named(deck, inputs, input_id("ETAT"));
   for (std::size_t i = 1; i <= vehicle::kMaxEngines; ++i) {
     if (!engine_data(inputs, i)) continue;
     vehicle::EngineSettings e;
     e.number = i;
-    e.kind = inputs.text(input_id("ENGMOD"), i).value_or("ROCKET") == "JET" ? vehicle::EngineKind::jet
-                                                                          : vehicle::EngineKind::rocket;
-    e.on = inputs.logical(input_id("ENGON"), i).value_or(true);
+    e.kind = choice(inputs, input_id("ENGMOD"), choices::kEngineKinds, i);
+    e.on = inputs.logical_or_default(input_id("ENGON"), i);
     e.vacuum_thrust_N = inputs.real(input_id("TVAC"), i);
     e.vacuum_thrust_table = table_named(deck, inputs, input_id("TVACT"), i);
     e.vacuum_isp_s = inputs.real(input_id("ISPV"), i);
     e.flow_rate_table = table_named(deck, inputs, input_id("WDOTT"), i);
-    e.exit_area_m2 = inputs.real(input_id("AE"), i).value_or(0.0);
+    e.exit_area_m2 = inputs.real_or_default(input_id("AE"), i);
     e.corrected_thrust_table = table_named(deck, inputs, input_id("TJT"), i);
     e.corrected_flow_table = table_named(deck, inputs, input_id("WDJT"), i);
-    e.incidence_pitch_rad = inputs.real(input_id("ENGIP"), i).value_or(0.0);
-    e.incidence_yaw_rad = inputs.real(input_id("ENGIY"), i).value_or(0.0);
-    e.gimbal_point_R_m = {inputs.real(input_id("XENG"), i).value_or(0.0), inputs.real(input_id("YENG"), i).value_or(0.0),
-                          inputs.real(input_id("ZENG"), i).value_or(0.0)};
-    e.trims = inputs.logical(input_id("ENGTRM"), i).value_or(false);
+    e.incidence_pitch_rad = inputs.real_or_default(input_id("ENGIP"), i);
+    e.incidence_yaw_rad = inputs.real_or_default(input_id("ENGIY"), i);
+    e.gimbal_point_R_m = {inputs.real_or_default(input_id("XENG"), i), inputs.real_or_default(input_id("YENG"), i),
+                          inputs.real_or_default(input_id("ZENG"), i)};
+    e.trims = inputs.logical_or_default(input_id("ENGTRM"), i);
     settings.engines.push_back(std::move(e));
   }
   return settings;

@@ -1,6 +1,7 @@
 #include "openpost/input/search_definition.hpp"
 
 #include "input_reference.hpp"
+#include "choices.hpp"
 
 namespace openpost::input {
 namespace {
@@ -15,15 +16,15 @@ std::size_t phase_index(const Deck& deck, double event) {
 SearchDefinition search_definition(const Deck& deck) {
   const InputSet& s = *deck.search;
   SearchDefinition d;
-  d.method = s.text(input_id("SRCHM")).value_or("PGA");
-  d.max_iterations = static_cast<std::size_t>(s.integer(input_id("MAXITR")).value_or(20));
-  d.cost_tolerance = s.real(input_id("COSTTL")).value_or(d.cost_tolerance);
-  d.variable_tolerance = s.real(input_id("INDVTL")).value_or(d.variable_tolerance);
-  d.optimization_step = s.real(input_id("OPTSTP")).value_or(d.optimization_step);
-  d.penalty_weight = s.real(input_id("PENWT")).value_or(d.penalty_weight);
-  d.central_differences = s.text(input_id("DIFFS")).value_or("FORWARD") == "CENTRAL";
-  d.jacobian_reuse = s.real(input_id("JACFR")).value_or(d.jacobian_reuse);
-  d.max_newton_iterations = static_cast<std::size_t>(s.integer(input_id("NRITR")).value_or(20));
+  d.method = s.text_or_default(input_id("SRCHM"));
+  d.max_iterations = static_cast<std::size_t>(s.integer_or_default(input_id("MAXITR")));
+  d.cost_tolerance = s.real_or_default(input_id("COSTTL"));
+  d.variable_tolerance = s.real_or_default(input_id("INDVTL"));
+  d.optimization_step = s.real_or_default(input_id("OPTSTP"));
+  d.penalty_weight = s.real_or_default(input_id("PENWT"));
+  d.central_differences = choice(s, input_id("DIFFS"), choices::kDifferenceSchemes);
+  d.jacobian_reuse = s.real_or_default(input_id("JACFR"));
+  d.max_newton_iterations = static_cast<std::size_t>(s.integer_or_default(input_id("NRITR")));
   for (std::size_t i = 1; i <= s.element_count(input_id("INDVR")); ++i) {
     const std::optional<std::string> text = s.text(input_id("INDVR"), i);
     if (!text) continue;
@@ -50,7 +51,7 @@ SearchDefinition search_definition(const Deck& deck) {
     v.lower_si = si(s.real(input_id("UMIN"), i));
     v.upper_si = si(s.real(input_id("UMAX"), i));
     v.scale_si = si(s.real(input_id("USCALE"), i));
-    v.segment = static_cast<std::size_t>(s.integer(input_id("INDSEG"), i).value_or(0));
+    v.segment = static_cast<std::size_t>(s.integer_or_default(input_id("INDSEG"), i));
     d.independents.push_back(std::move(v));
   }
   for (std::size_t j = 1; j <= s.element_count(input_id("DEPVR")); ++j) {
@@ -60,15 +61,15 @@ SearchDefinition search_definition(const Deck& deck) {
                              .event = s.real(input_id("DEPPH"), j).value_or(1.0),
                              .target_si = s.real(input_id("DEPVAL"), j).value_or(0.0),
                              .tolerance_si = s.real(input_id("DEPTL"), j),
-                             .type = static_cast<int>(s.integer(input_id("IDEPVR"), j).value_or(0)),
-                             .segment = static_cast<std::size_t>(s.integer(input_id("DEPSEG"), j).value_or(0)),
-                             .target_varies = s.integer(input_id("TGTVAR"), j).value_or(0) == 1});
+                             .type = static_cast<int>(s.integer_or_default(input_id("IDEPVR"), j)),
+                             .segment = static_cast<std::size_t>(s.integer_or_default(input_id("DEPSEG"), j)),
+                             .target_varies = s.integer_or_default(input_id("TGTVAR"), j) == 1});
   }
   if (const std::optional<VariableId> cost = s.variable(input_id("OPTVAR")))
     d.cost = SearchCost{.variable = *cost,
                         .event = s.real(input_id("OPTPH")).value_or(1.0),
-                        .maximize = s.text(input_id("OPT")).value_or("MIN") == "MAX",
-                        .scale = s.real(input_id("WOPT")).value_or(1.0)};
+                        .maximize = choice(s, input_id("OPT"), choices::kOptimizationSenses),
+                        .scale = s.real_or_default(input_id("WOPT"))};
   return d;
 }
 

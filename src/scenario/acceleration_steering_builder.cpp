@@ -40,7 +40,7 @@ class Builder {
       : deck_(deck), phase_(phase), inputs_(phase.inputs), out_(out) {}
 
   bool build(const std::optional<std::array<VariableId, 3>>& channels, dynamics::FlightModel& model) {
-    if (!inputs_.logical(input::input_id("GASTR")).value_or(false)) {
+    if (!inputs_.logical_or_default(input::input_id("GASTR"))) {
       for (const InputId id : {input::input_id("GACTL"), input::input_id("GAVAR"), input::input_id("GAVAL"),
                                input::input_id("GATOL"), input::input_id("GAITER"), input::input_id("GAMIN"),
                                input::input_id("GAMAX")})
@@ -60,7 +60,7 @@ class Builder {
     }
     guidance::AccelerationSteering steering;
     steering.count = controls;
-    steering.max_iterations = static_cast<std::size_t>(inputs_.integer(input::input_id("GAITER")).value_or(20));
+    steering.max_iterations = static_cast<std::size_t>(inputs_.integer_or_default(input::input_id("GAITER")));
     for (std::size_t j = 0; j < controls; ++j) {
       steering.controls[j] = control(j, *channels, model, steering);
       steering.equations[j] = equation(j);

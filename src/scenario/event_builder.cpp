@@ -4,6 +4,7 @@
 #include <string>
 
 #include "openpost/input/schema.hpp"
+#include "choices.hpp"
 #include "openpost/vehicle/coefficient_sum.hpp"
 
 namespace openpost::scenario {
@@ -15,7 +16,7 @@ sim::MassEvent mass_event(const input::Deck& deck, const input::Phase& group, co
   const input::InputSet& own = group.own_inputs;
   sim::MassEvent mass;
   if (own.set_here(input_id("WGTSG")) || own.set_here(input_id("WPLD")))
-    mass.new_stage_weight_N = inputs.real(input_id("WGTSG")).value_or(0.0) + inputs.real(input_id("WPLD")).value_or(0.0);
+    mass.new_stage_weight_N = inputs.real(input_id("WGTSG")).value_or(0.0) + inputs.real_or_default(input_id("WPLD"));
   if (own.set_here(input_id("WJETT"))) {
     mass.jettison_N = own.real(input_id("WJETT")).value_or(0.0);
   } else if (const std::optional<std::string> name = own.text(input_id("MFRACT")); name && !name->empty()) {
@@ -32,10 +33,7 @@ sim::MassEvent mass_event(const input::Deck& deck, const input::Phase& group, co
       mass.propellant_loaded_before_N = previous.real(input_id("WPROPI")).value_or(0.0);
     }
   }
-  const std::string jettison = own.text(input_id("JETPRP")).value_or("NONE");
-  mass.propellant_jettison = jettison == "NOW"     ? sim::PropellantJettison::now
-                             : jettison == "EVENT" ? sim::PropellantJettison::at_event
-                                                   : sim::PropellantJettison::none;
+  mass.propellant_jettison = input::choice(own, input_id("JETPRP"), choices::kPropellantJettison);
   mass.propellant_event = own.real(input_id("JETPEV")).value_or(0.0);
   if (own.set_here(input_id("WPC0"))) mass.consumed_start_N = own.real(input_id("WPC0")).value_or(0.0);
   else if (own.set_here(input_id("WPROPI"))) mass.consumed_start_N = 0.0;
@@ -49,8 +47,8 @@ std::optional<dynamics::ImpulseSpec> event_impulse(const input::Phase& group) {
   spec.propellant_N = own.real(input_id("WPDELV"));
   if (!spec.delta_v_m_s && !spec.propellant_N) return std::nullopt;
   spec.isp_s = own.real(input_id("ISPDV")).value_or(0.0);
-  spec.incidence_pitch_rad = own.real(input_id("DVINCP")).value_or(0.0);
-  spec.incidence_yaw_rad = own.real(input_id("DVINCY")).value_or(0.0);
+  spec.incidence_pitch_rad = own.real_or_default(input_id("DVINCP"));
+  spec.incidence_yaw_rad = own.real_or_default(input_id("DVINCY"));
   return spec;
 }
 

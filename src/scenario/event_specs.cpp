@@ -1,6 +1,7 @@
 #include "event_specs.hpp"
 
 #include "openpost/events/criterion_tolerance.hpp"
+#include "choices.hpp"
 #include "openpost/input/schema.hpp"
 
 namespace openpost::scenario {
@@ -16,13 +17,6 @@ events::EventKind kind_of(input::EventType type) {
     case input::EventType::repeating: return events::EventKind::repeating;
   }
   return events::EventKind::primary;
-}
-
-events::CrossingDirection direction_of(const input::InputSet& in) {
-  const std::string direction = in.text(input_id("CRDIR")).value_or("EITHER");
-  if (direction == "INCREASING") return events::CrossingDirection::increasing;
-  if (direction == "DECREASING") return events::CrossingDirection::decreasing;
-  return events::CrossingDirection::either;
 }
 
 std::vector<double> values_of(const input::InputSet& in, input::EventType type) {
@@ -55,7 +49,7 @@ std::vector<events::EventSpec> event_specs(const input::Deck& deck) {
       spec.criterion = *criterion;
       spec.values = values_of(in, phase.event_type);
       spec.tolerance = in.real(input_id("CRTOL")).value_or(events::default_criterion_tolerance(*criterion));
-      spec.direction = direction_of(in);
+      spec.direction = input::choice(in, input_id("CRDIR"), choices::kCrossingDirections);
     }
     specs.push_back(std::move(spec));
   }

@@ -76,7 +76,7 @@ class FlightBuilder {
     flight_.range_reference = input::range_reference_settings(deck_);
     flight_.launch_frame = {.latitude_rad = in.real(input_id("LATL")),
                             .longitude_rad = in.real(input_id("LONL")),
-                            .azimuth_rad = in.real(input_id("AZL")).value_or(0.0)};
+                            .azimuth_rad = in.real_or_default(input_id("AZL"))};
     flight_.final_event_number = in.real(input_id("FESN")).value_or(0.0);
     std::vector<events::EventSpec> specs = event_specs(deck_);
     for (std::size_t i = 0; i < specs.size(); ++i)

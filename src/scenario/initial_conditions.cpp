@@ -111,15 +111,15 @@ std::vector<double> initial_state(const input::InputSet& in, const sim::PhaseSet
   } else {
     const orbit::CartesianState state = orbit_state(
         model, in.real(input_id("ALTP")).value_or(0.0), in.real(input_id("ALTA")).value_or(0.0),
-        in.real(input_id("INC")).value_or(0.0), in.real(input_id("LAN")).value_or(0.0),
-        in.real(input_id("ARGP")).value_or(0.0), in.real(input_id("TRUAN")).value_or(0.0));
+        in.real(input_id("INC")).value_or(0.0), in.real_or_default(input_id("LAN")),
+        in.real_or_default(input_id("ARGP")), in.real_or_default(input_id("TRUAN")));
     r_I = state.r_I_m;
     v_I = state.v_I_m_s;
   }
   std::vector<double> x(dynamics::state_size(model.integrands.size(), model.auxiliary.target_vehicle), 0.0);
   dynamics::set_vector(x, dynamics::kPositionIndex, r_I);
   dynamics::set_vector(x, dynamics::kVelocityIndex, v_I);
-  const double weight_N = in.real(input_id("WGTSG")).value_or(0.0) + in.real(input_id("WPLD")).value_or(0.0);
+  const double weight_N = in.real(input_id("WGTSG")).value_or(0.0) + in.real_or_default(input_id("WPLD"));
   x[dynamics::kMassIndex] = weight_N / kStandardGravity_m_s2;
   x[dynamics::kPropellantConsumedIndex] = in.real(input_id("WPC0")).value_or(0.0);
   x[dynamics::kQuaternionIndex] = 1.0;  // the identity until a steering law sets the attitude

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "openpost/atmosphere/factory.hpp"
+#include "choices.hpp"
 #include "openpost/auxiliary/tracking.hpp"
 #include "openpost/input/auxiliary_settings.hpp"
 #include "openpost/input/environment_settings.hpp"
@@ -32,12 +33,9 @@ using messages::number_text;
 std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, const input::InputSet& inputs,
                                                        Diagnostics& out) {
   vehicle::AerodynamicsSettings settings;
-  const std::string form = inputs.text(input_id("AERO")).value_or("NONE");
-  settings.form = form == "LIFTDRAG"      ? vehicle::AeroForm::lift_drag
-                  : form == "AXIALNORMAL" ? vehicle::AeroForm::axial_normal
-                                          : vehicle::AeroForm::none;
-  settings.reference_area_m2 = inputs.real(input_id("SREF")).value_or(0.0);
-  settings.reference_length_m = inputs.real(input_id("LREF")).value_or(0.0);
+  settings.form = input::choice(inputs, input_id("AERO"), choices::kAeroForms);
+  settings.reference_area_m2 = inputs.real_or_default(input_id("SREF"));
+  settings.reference_length_m = inputs.real_or_default(input_id("LREF"));
   const bool lift_drag = settings.form == vehicle::AeroForm::lift_drag;
   settings.drag_or_axial = input::tables_named(deck, inputs, lift_drag ? input_id("CDT") : input_id("CAT"));
   settings.lift_or_normal = input::tables_named(deck, inputs, lift_drag ? input_id("CLT") : input_id("CNT"));
@@ -175,7 +173,7 @@ dynamics::AuxiliaryModels auxiliary_models(const input::Deck& deck, const input:
   for (std::size_t i = 0; i < stations.size(); ++i)
     if (stations[i]) models.stations[i] = auxiliary::make_station_site(spheroid, *stations[i]);
   models.link_frequencies_MHz = input::link_frequencies_MHz(inputs);
-  models.impact_height_m = inputs.real(input_id("ALTIMP")).value_or(0.0);
+  models.impact_height_m = inputs.real_or_default(input_id("ALTIMP"));
   const input::InputSet& first = deck.phases.front().inputs;
   if (sun) models.sun = auxiliary::make_sun_geometry(input::sun_settings(first));
   models.shadow_radius_m = 0.5 * (spheroid.equatorial_radius_m() + spheroid.polar_radius_m());
@@ -184,14 +182,8 @@ dynamics::AuxiliaryModels auxiliary_models(const input::Deck& deck, const input:
 }
 
 IntegratorKind integrator_of(const input::InputSet& inputs) {
-  const std::string name = inputs.text(input_id("INTEG")).value_or("RK4");
-  if (name == "RK8") return IntegratorKind::rk8;
-  if (name == "ADAMS") return IntegratorKind::adams;
-  if (name == "LAPLACE") return IntegratorKind::laplace;
-  if (name == "ENCKE")
-    return inputs.text(input_id("ENCKEM")).value_or("RK4") == "RK8" ? IntegratorKind::encke_rk8
-                                                                    : IntegratorKind::encke_rk4;
-  return IntegratorKind::rk4;
+  const IntegratorKind kind = input::choice(inputs, input_id("INTEG"), choices::kIntegrators);
+  return kind == IntegratorKind::encke_rk4 ? input::choice(inputs, input_id("ENCKEM"), choices::kEnckeMethods) : kind;
 }
 
 // Laplace's method is two-body motion (Eqs. VI-27 to VI-31): the phase may have no force but a
@@ -209,13 +201,6 @@ bool check_laplace(const dynamics::FlightModel& model, const input::Phase& phase
   d.loc = integ ? integ->loc : phase.loc;
   out.add(std::move(d));
   return false;
-}
-
-dynamics::HoldDown hold_down(const input::InputSet& inputs) {
-  const std::string option = inputs.text(input_id("HOLDDN")).value_or("NONE");
-  if (option == "VERTICAL") return dynamics::HoldDown::vertical;
-  if (option == "HORIZONTAL") return dynamics::HoldDown::horizontal;
-  return dynamics::HoldDown::none;
 }
 
 std::vector<VariableId> variables_of(const input::InputSet& inputs, input::InputId id) {
@@ -263,11 +248,9 @@ std::optional<sim::PhaseSettings> build_phase(const input::Deck& deck, const inp
           .C_LI = Mat3::Identity(),
           .propulsion = std::move(*engines),
           .propellant_loaded_N = inputs.real(input_id("WPROPI")).value_or(0.0),
-          .velocity_loss_frame = inputs.text(input_id("VLOSS")).value_or("INERTIAL") == "RELATIVE"
-                                     ? dynamics::VelocityLossFrame::relative
-                                     : dynamics::VelocityLossFrame::inertial,
-          .margin_percent = inputs.real(input_id("DVMPCT")).value_or(0.0),
-          .hold_down = hold_down(inputs),
+          .velocity_loss_frame = input::choice(inputs, input_id("VLOSS"), choices::kLossFrames),
+          .margin_percent = inputs.real_or_default(input_id("DVMPCT")),
+          .hold_down = input::choice(inputs, input_id("HOLDDN"), choices::kHoldDowns),
           .integrands = variables_of(inputs, input_id("INTGV")),
           .derivative_auxiliary = {},
           .derivative_late_auxiliary = {},
@@ -278,14 +261,14 @@ std::optional<sim::PhaseSettings> build_phase(const input::Deck& deck, const inp
           .auxiliary = {},
       },
       .integrator = integrator_of(inputs),
-      .step_s = inputs.real(input_id("DT")).value_or(1.0),
+      .step_s = inputs.real_or_default(input_id("DT")),
       .true_anomaly_step_rad = inputs.real(input_id("DTRUAN")),
-      .adams_tolerances = {.relative = inputs.real(input_id("RELTOL")).value_or(1e-10),
-                           .absolute = inputs.real(input_id("ABSTOL")).value_or(1e-6),
+      .adams_tolerances = {.relative = inputs.real_or_default(input_id("RELTOL")),
+                           .absolute = inputs.real_or_default(input_id("ABSTOL")),
                            .max_order = 12,
                            .max_step_s = 0.0},
       .print_variables = variables_of(inputs, input_id("PRNT")),
-      .print_interval_s = inputs.real(input_id("PRNC")).value_or(0.0),
+      .print_interval_s = inputs.real_or_default(input_id("PRNC")),
       .max_time_s = inputs.real(input_id("MAXTIM")),
       .max_altitude_m = inputs.real(input_id("ALTMAX")),
       .min_altitude_m = inputs.real(input_id("ALTMIN")),
@@ -305,7 +288,8 @@ std::optional<sim::PhaseSettings> build_phase(const input::Deck& deck, const inp
   setup.steering_start = *steering;
   // User integrals over a phase (INTGSP = 'PHASE') start again after each event.
   for (std::size_t i = 0; i < model.integrands.size(); ++i)
-    if (inputs.text(input_id("INTGSP"), i + 1).value_or("FLIGHT") == "PHASE") setup.integrals_restarted.push_back(i);
+    if (input::choice(inputs, input_id("INTGSP"), choices::kIntegralSpans, i + 1) == choices::IntegralSpan::phase)
+      setup.integrals_restarted.push_back(i);
   return setup;
 }
 

@@ -20,6 +20,7 @@
 #include "openpost/sim/messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
 #include "acceleration_steering_builder.hpp"
+#include "choices.hpp"
 
 namespace openpost::scenario {
 namespace {
@@ -106,22 +107,23 @@ class SteeringBuilder {
       : deck_(deck), phase_(phase), inputs_(phase.inputs), out_(out) {}
 
   std::optional<sim::SteeringStart> build(dynamics::FlightModel& model) {
-    const std::string option = inputs_.text(input::input_id("STEER")).value_or("AERO");
+    const choices::SteeringOption option = input::choice(inputs_, input::input_id("STEER"), choices::kSteeringOptions);
     sim::SteeringStart start;
-    if (option == "RATES") {
+    if (option == choices::SteeringOption::rates) {
       model.steering = rate_steering(start);
       for (const Channel& c : channels()) unused_channel(c, "STEER = 'RATES' steers by body rates");
     } else {
-      const AngleSet set = option == "INERTIAL" ? AngleSet::inertial_euler
-                           : option == "RELATIVE" ? AngleSet::relative_euler
-                                                  : AngleSet::aerodynamic;
+      const AngleSet set = option == choices::SteeringOption::inertial   ? AngleSet::inertial_euler
+                           : option == choices::SteeringOption::relative ? AngleSet::relative_euler
+                                                                         : AngleSet::aerodynamic;
       guidance::AngularSteering steering{.set = set, .channels = {}, .constant_angles = {}};
       const std::array<std::size_t, 3> used = set_channels(set);
       for (std::size_t k = 0; k < 3; ++k) steering.channels[k] = channel_law(channels()[used[k]], start.carried[k]);
       for (std::size_t c = 0; c < channels().size(); ++c)
         if (std::find(used.begin(), used.end(), c) == used.end())
           unused_channel(channels()[c], [&] {
-            return fmt::format("STEER = '{}' does not steer the {}", option, channels()[c].label);
+            return fmt::format("STEER = '{}' does not steer the {}", input::choice_name(choices::kSteeringOptions, option),
+                               channels()[c].label);
           });
       for (const InputId rate : kRateSteeringInputs)
         unused_if_set(rate, "only rate steering (STEER = 'RATES') uses it");
@@ -210,18 +212,19 @@ class SteeringBuilder {
   }
 
   ChannelLaw channel_law(const Channel& c, bool& carried) {
-    const std::string law = inputs_.text(c.id("LAW")).value_or("POLY");
+    const choices::ChannelLawKind kind = input::choice(inputs_, c.id("LAW"), choices::kChannelLaws);
+    const std::string_view law = input::choice_name(choices::kChannelLaws, kind);
     const auto not_for = [&](std::initializer_list<const char*> suffixes) {
       const auto why = [&] { return fmt::format("the {} channel's law is {} ({}LAW)", c.label, law, c.prefix); };
       for (const char* suffix : suffixes) unused_if_set(c.id(suffix), why);
-      if (law != "POLY")
+      if (kind != choices::ChannelLawKind::polynomial)
         for (std::size_t e = 2; e <= 4; ++e)
           if (set_here(c.id("PC"), e))
             report(make_diagnostic(messages::steering_input_unused, fmt::format("{}PC({})", c.prefix, e),
                                    number_text(phase_.event_number), why()),
                    c.id("PC"));
     };
-    if (law == "TABLE") {
+    if (kind == choices::ChannelLawKind::table) {
       not_for({"PCV", "PLE", "PLV", "FBV", "FBR", "FBD", "KD", "KR"});
       if (set_here(c.id("PC"), 1))
         report(make_diagnostic(messages::steering_input_unused, c.prefix + "PC(1)", number_text(phase_.event_number),
@@ -229,11 +232,11 @@ class SteeringBuilder {
                c.id("PC"));
       return table_law(c);
     }
-    if (law == "LINEAR") {
+    if (kind == choices::ChannelLawKind::linear) {
       not_for({"PCV", "TAB", "FBV", "FBR", "FBD", "KD", "KR"});
       return linear_law(c, carried);
     }
-    if (law == "FEEDBACK") {
+    if (kind == choices::ChannelLawKind::feedback) {
       not_for({"PCV", "TAB", "PLE", "PLV"});
       return feedback_law(c, carried);
     }
@@ -321,7 +324,7 @@ class SteeringBuilder {
 
   guidance::RateSteering rate_steering(sim::SteeringStart& start) {
     guidance::RateSteering steering;
-    steering.option = static_cast<std::size_t>(inputs_.integer(input::input_id("RATOPT")).value_or(1));
+    steering.option = static_cast<std::size_t>(inputs_.integer_or_default(input::input_id("RATOPT")));
     // The six rate polynomials in the order of guidance::given_rates; those the option does not
     // take may not be set in the event's group.
     const std::array<std::string_view, 3> angle_rates =

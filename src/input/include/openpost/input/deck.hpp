@@ -32,6 +32,9 @@ struct InputValue {
   [[nodiscard]] std::size_t set_count() const;
 };
 
+// The catalog's default of an input (one element, in SI), parsed once; none when it has none.
+[[nodiscard]] const std::optional<Scalar>& catalog_default(InputId id);
+
 // The inputs in force in one phase (or one $SEARCH / $TABLE group).
 class InputSet {
  public:
@@ -53,6 +56,14 @@ class InputSet {
   [[nodiscard]] std::optional<VariableId> variable(InputId id, std::size_t element = 1) const;
   [[nodiscard]] const Scalar* element(InputId id, std::size_t element) const;
 
+  // The same for an input the catalog gives a default: its value, or that default (also for an
+  // element a group left unset of an array it set). A std::logic_error when the catalog has none:
+  // such an input is optional and is read with the accessors above.
+  [[nodiscard]] double real_or_default(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] std::int64_t integer_or_default(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] bool logical_or_default(InputId id, std::size_t element = 1) const;
+  [[nodiscard]] std::string text_or_default(InputId id, std::size_t element = 1) const;
+
   // The dimension of element `element` of a real input: the schema's, or that of the variable or
   // input that another input of this set names (InputSpec::dimension_from).
   [[nodiscard]] Dimension dimension_of(InputId id, std::size_t element) const;
@@ -69,6 +80,8 @@ class InputSet {
   static std::size_t index(InputId id) { return static_cast<std::size_t>(id); }
   template <typename T>
   [[nodiscard]] std::optional<T> typed(InputId id, std::size_t element) const;
+  template <typename T>
+  [[nodiscard]] T typed_or_default(InputId id, std::size_t element) const;
   // Shared, never changed once set: copying a set (every phase start carries one) copies
   // pointers, not the values, their elements and source locations.
   std::vector<std::shared_ptr<const InputValue>> values_;

@@ -194,7 +194,7 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
         .about("search", "method: projected gradient, targeting only, penalty methods, or a backend"),
     typed_input("MAXITR", V::integer).in(G::search).at(S::group).at_least(1.0).defaults("20")
         .about("search", "maximum iterations"),
-    typed_input("OPT", V::choice).in(G::search).at(S::group).one_of(kOptimizationSenses)
+    typed_input("OPT", V::choice).in(G::search).at(S::group).one_of(kOptimizationSenses).defaults("'MIN'")
         .about("search", "maximize or minimize OPTVAR"),
     typed_input("OPTVAR", V::variable).in(G::search).at(S::group).about("search", "the variable to optimize"),
     real_input("OPTPH").in(G::search).at(S::group).about("search", "the event at which OPTVAR is taken"),
