@@ -11,4 +11,6 @@ openpost_add_unit_tests(orbit
   conic_variables_test.cpp
   # the apsides alone, as the conic gives them
   apsides_test.cpp
+  # [0, 2 pi) outputs never print as 360 deg
+  angle_wrap_test.cpp
 )
