@@ -55,13 +55,20 @@ class Builder {
     return *planet::gravity_settings_named(phase_.inputs.text(input_id("GRAV")).value_or("J2"));
   }
 
-  atmosphere::AtmosphereSettings atmosphere() {
+  // `planet` is the phase's planet (planet()): ATM62 = 'POST' takes the geopotential radius of
+  // Eq. IV-6 from it.
+  atmosphere::AtmosphereSettings atmosphere(const planet::PlanetConstants& planet) {
     const std::string name = phase_.inputs.text(input_id("ATMOS")).value_or("US1962");
     Diagnostics ignored;  // the name is one of the schema's choices, which are the model's names
     atmosphere::AtmosphereSettings s = *atmosphere::atmosphere_settings_for(name, ignored);
-    if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s))
+    if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s)) {
+      // 'STANDARD': the 1962 standard's own form, with its r0 = 6356.766 km (the settings'
+      // default). 'POST': Table IV-1 with R = (RE + RP)/2 of the planet (Eq. IV-6).
       if (phase_.inputs.text(input_id("ATM62")) == "STANDARD")
         us62->thermosphere = atmosphere::Us1962Thermosphere::standard_geometric;
+      else
+        us62->geopotential_radius_m = 0.5 * (planet.equatorial_radius_m + planet.polar_radius_m);
+    }
     if (auto* us76 = std::get_if<atmosphere::Us1976Settings>(&s))
       if (phase_.inputs.text(input_id("ATM76")) == "ENGLISH") us76->constants = atmosphere::Us1976Constants::english_tables;
     if (auto* e = std::get_if<atmosphere::ExponentialSettings>(&s)) {
@@ -157,7 +164,8 @@ class Builder {
 std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const Phase& phase, Diagnostics& out) {
   const std::size_t errors = out.error_count();
   Builder b(deck, phase, out);
-  EnvironmentSettings s{b.planet(), b.gravity(), b.atmosphere(), b.wind()};
+  const planet::PlanetConstants planet = b.planet();
+  EnvironmentSettings s{planet, b.gravity(), b.atmosphere(planet), b.wind()};
   if (out.error_count() != errors) return std::nullopt;
   Diagnostics model_problems;
   if (!atmosphere::validate_atmosphere(s.atmosphere, model_problems))

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <string>
+#include <utility>
 #include <numbers>
 
 #include "openpost/atmosphere/factory.hpp"
@@ -105,6 +107,48 @@ TEST(EnvironmentSettings, WindsAndTabulatedAtmospherePerPhase) {
   EXPECT_DOUBLE_EQ(t.temperature_K.values[0], 518.7 * 5.0 / 9.0);          // degR
   EXPECT_DOUBLE_EQ(t.pressure_Pa.breakpoints[0][1], 5.0e4 * 0.3048);
   EXPECT_TRUE(d.empty());
+}
+
+// The US1962 settings and the model built from a deck's $GENDAT.
+std::pair<atmosphere::Us1962Settings, double> us1962_temperature_at_10_km(const std::string& gendat) {
+  const std::string text = "$GENDAT " + gendat + " ATMOS = 'US1962', GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0,\n"
+                           "  VELR = 0.0, FESN = 1 $END\n";
+  Diagnostics d;
+  const auto deck = read_deck_text(text, "us1962.deck", d);
+  EXPECT_TRUE(deck.has_value()) << (d.empty() ? "" : format_diagnostic(d.items().front()));
+  if (!deck) return {};
+  const auto env = environment_settings(*deck, deck->phases[0], d);
+  EXPECT_TRUE(env.has_value());
+  if (!env) return {};
+  const auto model = atmosphere::make_atmosphere(env->atmosphere);
+  return {std::get<atmosphere::Us1962Settings>(env->atmosphere), model->evaluate(10000.0).temperature_K};
+}
+
+TEST(EnvironmentSettings, Atm62PostTakesTheGeopotentialRadiusFromThePhasesPlanet) {
+  // Eq. IV-6: H = R h / (R + h) with R = (RE + RP)/2 (manual p. IV-5/6) under ATM62 = 'POST', the
+  // default. Below 11 km' T_M = 288.15 K - 0.0065 K/m' H (Table IV-1: 518.67 degR,
+  // -0.35661600e-2 degR/ft). Hand values at h = 10 km:
+  //   RE = 3100 km, RP = 2900 km: R = 3000 km, H = 3e6 * 1e4 / 3.01e6 = 9966.777408637874 m,
+  //     T_M = 223.3659468438538 K;
+  //   Fisher 1960 (2.0925741e7, 2.0855590e7 ft): R = 6367474.8444 m, H = 9984.3198127096 m,
+  //     T_M = 223.25192121738758 K.
+  const auto [small, small_T] = us1962_temperature_at_10_km("PLANET = 'SPHERE', RE = 3.1E6, RP = 2.9E6,");
+  EXPECT_DOUBLE_EQ(small.geopotential_radius_m, 3.0e6);
+  EXPECT_EQ(small.thermosphere, atmosphere::Us1962Thermosphere::post_table_iv1);
+  EXPECT_NEAR(small_T, 223.3659468438538, 1e-9);
+  const auto [fisher, fisher_T] = us1962_temperature_at_10_km("ATM62 = 'POST',");
+  EXPECT_DOUBLE_EQ(fisher.geopotential_radius_m, 6367474.8444);
+  EXPECT_NEAR(fisher_T, 223.25192121738758, 1e-9);
+}
+
+TEST(EnvironmentSettings, Atm62StandardKeepsTheStandardsRadiusWhateverThePlanet) {
+  // ATM62 = 'STANDARD': r0 = 6356.766 km (numerical_data.md), also on the 3000 km planet:
+  // H = 6356766 * 1e4 / 6366766 = 9984.293438772525 m, T_M = 223.25209264797857 K (hand).
+  const auto [standard, standard_T] =
+      us1962_temperature_at_10_km("PLANET = 'SPHERE', RE = 3.1E6, RP = 2.9E6, ATM62 = 'STANDARD',");
+  EXPECT_EQ(standard.geopotential_radius_m, atmosphere::kStandardEarthRadius_m);
+  EXPECT_EQ(standard.thermosphere, atmosphere::Us1962Thermosphere::standard_geometric);
+  EXPECT_NEAR(standard_T, 223.25209264797857, 1e-9);
 }
 
 }  // namespace

@@ -131,7 +131,7 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     typed_input("ATMOS", V::choice).one_of(kAtmospheres).defaults("'US1962'")
         .about("atmosphere", "atmosphere model"),
     typed_input("ATM62", V::choice).one_of(kUs1962Forms).defaults("'POST'")
-        .about("atmosphere", "US1962 above 90 km: POST's Table IV-1 form, or the 1962 standard's own"),
+        .about("atmosphere", "US1962: POST's form (Table IV-1 above 90 km, Eq. IV-6 with R = (RE + RP)/2 of the planet), or the 1962 standard's own (r0 = 6356.766 km)"),
     typed_input("ATM76", V::choice).one_of(kUs1976Constants).defaults("'SI'")
         .about("atmosphere", "US1976 sea-level constants: the SI definition, or the English tables' rounded P0, rho0, g0"),
     real_input("RHO0", D::density).above(0.0).defaults("1.225")
