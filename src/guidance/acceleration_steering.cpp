@@ -4,9 +4,10 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <optional>
 #include <string>
+#include <string_view>
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/units.hpp"
@@ -25,8 +26,9 @@ constexpr double kRelativeStep = 1e-7;
 // A value in the metric deck unit of its variable (deg for angles), for the messages.
 std::string value_text(VariableId variable, double si) {
   const Dimension dimension = variable_info(variable).dimension;
-  return fmt::format("{:.9g} {}", from_si(si, dimension, UnitSystem::metric),
-                     deck_unit(dimension, UnitSystem::metric).symbol);
+  const std::string_view unit = deck_unit(dimension, UnitSystem::metric).symbol;
+  const double value = from_si(si, dimension, UnitSystem::metric);
+  return unit.empty() ? fmt::format("{:.9g}", value) : fmt::format("{:.9g} {}", value, unit);
 }
 
 std::string equations_text(const AccelerationSteering& s, const VariableValues& values) {
@@ -46,6 +48,28 @@ std::string controls_text(const AccelerationSteering& s, const Controls& u) {
     text += fmt::format("{}{} = {}", j ? ", " : "", variable_info(s.controls[j].variable).name,
                         value_text(s.controls[j].variable, u[j]));
   return text;
+}
+
+// Which bound, if any, the last Newton step of each control was clipped to: -1 lower, +1 upper.
+using HeldSides = std::array<int, kMaxSteeringEquations>;
+
+// "ALPHA is held at its bound: the upper bound GAMAX(1) = 10 deg" for each held control, "; "
+// between them. The bounds are GAMIN(j)/GAMAX(j) (the throttle's default range is 0 to 1).
+std::string held_text(const AccelerationSteering& s, const HeldSides& held) {
+  std::string text;
+  for (std::size_t j = 0; j < s.count; ++j) {
+    if (held[j] == 0) continue;
+    const SteeringControl& c = s.controls[j];
+    const bool upper = held[j] > 0;
+    text += fmt::format("{}{} is held at its bound: the {} bound {}({}) = {}", text.empty() ? "" : "; ",
+                        variable_info(c.variable).name, upper ? "upper" : "lower", upper ? "GAMAX" : "GAMIN", j + 1,
+                        value_text(c.variable, upper ? c.upper : c.lower));
+  }
+  return text;
+}
+
+bool any_held(const HeldSides& held) {
+  return std::any_of(held.begin(), held.end(), [](int side) { return side != 0; });
 }
 
 Vector residuals(const AccelerationSteering& s, const VariableValues& values) {
@@ -87,32 +111,40 @@ AccelerationSolution solve_acceleration_steering(const AccelerationSteering& ste
                                                  const ControlledForces& forces, VariableValues& values) {
   AccelerationSolution solution;
   for (std::size_t j = 0; j < steering.count; ++j) solution.controls[j] = clipped(steering.controls[j], nominal[j]);
+  HeldSides held{};
+  const auto limit_reached = [&](std::size_t iterations) {
+    return DiagnosticError(make_diagnostic(messages::steering_limit_reached, equations_text(steering, values),
+                                           controls_text(steering, solution.controls), held_text(steering, held),
+                                           iterations));
+  };
   for (std::size_t iteration = 0;; ++iteration) {
     forces.evaluate(solution.controls, values);
     const Vector e = residuals(steering, values);
     for (std::size_t i = 0; i < steering.count; ++i) solution.residuals[i] = e[static_cast<Eigen::Index>(i)];
     solution.iterations = iteration;
     if (met(steering, e)) return solution;
-    if (iteration == steering.max_iterations)
+    if (iteration == steering.max_iterations) {
+      // A control the last step pushed against its bound is what stops the solution: the others
+      // keep moving to make up for it until the iteration limit.
+      if (any_held(held)) throw limit_reached(iteration);
       throw DiagnosticError(make_diagnostic(messages::steering_not_converged, equations_text(steering, values),
                                             controls_text(steering, solution.controls), iteration));
+    }
     const Eigen::FullPivLU<Matrix> lu(partials(steering, solution.controls, e, forces, values));
     if (!lu.isInvertible())
       throw DiagnosticError(make_diagnostic(messages::steering_no_authority, equations_text(steering, values),
                                             controls_text(steering, solution.controls)));
     const Vector step = lu.solve(-e);
     bool moved = false;
-    std::optional<std::size_t> held;
     for (std::size_t j = 0; j < steering.count; ++j) {
-      const double next = clipped(steering.controls[j], solution.controls[j] + step[static_cast<Eigen::Index>(j)]);
-      if (next != solution.controls[j] + step[static_cast<Eigen::Index>(j)]) held = j;
+      const SteeringControl& c = steering.controls[j];
+      const double wanted = solution.controls[j] + step[static_cast<Eigen::Index>(j)];
+      const double next = clipped(c, wanted);
+      held[j] = wanted > c.upper ? 1 : (wanted < c.lower ? -1 : 0);
       moved = moved || next != solution.controls[j];
       solution.controls[j] = next;
     }
-    if (!moved && held)
-      throw DiagnosticError(make_diagnostic(messages::steering_limit_reached, equations_text(steering, values),
-                                            controls_text(steering, solution.controls),
-                                            variable_info(steering.controls[*held].variable).name));
+    if (!moved && any_held(held)) throw limit_reached(iteration + 1);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/guidance/acceleration_steering.hpp"
@@ -109,7 +110,75 @@ TEST(AccelerationSteering, ABoundThatStopsTheIterationIsReported) {
   EXPECT_NE(message.find("GUIDANCE_STEERING_LIMIT_REACHED"), std::string::npos) << message;
   EXPECT_NE(message.find("residual -1 m/s^2"), std::string::npos) << message;
   EXPECT_NE(message.find("ALPHA = 57.2957795 deg"), std::string::npos) << message;
-  EXPECT_NE(message.find("ALPHA is held at its bound"), std::string::npos) << message;
+  EXPECT_NE(message.find("ALPHA is held at its bound: the upper bound GAMAX(1) = 57.2957795 deg"), std::string::npos)
+      << message;
+}
+
+std::string message_id(const AccelerationSteering& steering, const ControlledForces& system) {
+  VariableValues values;
+  try {
+    (void)solve_acceleration_steering(steering, {0.2, 1.0, 0.0}, system, values);
+  } catch (const DiagnosticError& e) {
+    return e.diagnostic().id;
+  }
+  return "no failure";
+}
+
+TEST(AccelerationSteering, AnAngleBoundThatStopsOneOfTwoControlsIsNamed) {
+  // The coupled root is u = (pi/6, 2) = (30 deg, 2); GAMAX(1) = 0.4 rad (22.9183118 deg, hand:
+  // 0.4 * 180/pi) keeps ALPHA below it. The other control keeps moving to make up for it (Newton
+  // pushes ALPHA out each step), so until issue 18 this ran out of iterations and said
+  // GUIDANCE_STEERING_NOT_CONVERGED "in 20 iterations"; the bound is what stops it.
+  AccelerationSteering steering = two_equations(1e-12);
+  steering.controls[0].upper = 0.4;
+  const Coupled system;
+  EXPECT_EQ(message_id(steering, system), "GUIDANCE_STEERING_LIMIT_REACHED");
+  VariableValues values;
+  try {
+    (void)solve_acceleration_steering(steering, {0.2, 1.0, 0.0}, system, values);
+    ADD_FAILURE() << "no failure";
+  } catch (const DiagnosticError& e) {
+    const std::string& message = e.diagnostic().message;
+    EXPECT_NE(message.find("ALPHA is held at its bound: the upper bound GAMAX(1) = 22.9183118 deg"), std::string::npos)
+        << message;
+    EXPECT_EQ(message.find("ETA is held"), std::string::npos) << message;
+    EXPECT_NE(message.find("controls ALPHA = 22.9183118 deg, ETA = "), std::string::npos) << message;
+    EXPECT_EQ(message.find("GAITER"), std::string::npos) << message;
+  }
+}
+
+TEST(AccelerationSteering, ABoundIsNamedWhenTheIterationLimitComesFirst) {
+  // As above, with GAITER = 3: ALPHA is held at GAMAX(1) = 0.4 rad from the first step (AZB =
+  // 3 sin(ALPHA) cannot reach 1.5 m/s^2 below 0.5236 rad), while ETA is still moving to make up
+  // for it when the limit comes. Before issue 18 this said GUIDANCE_STEERING_NOT_CONVERGED "in 3
+  // iterations (GAITER)", as a flight's 20 iterations did where the finite differences keep the
+  // free control moving by a few ulps; the bound is what stops the solution.
+  AccelerationSteering steering = two_equations(1e-12);
+  steering.controls[0].upper = 0.4;
+  steering.max_iterations = 3;
+  const std::string message = failure(steering, Coupled{});
+  EXPECT_NE(message.find("GUIDANCE_STEERING_LIMIT_REACHED"), std::string::npos) << message;
+  EXPECT_NE(message.find("ALPHA is held at its bound: the upper bound GAMAX(1) = 22.9183118 deg (after 3 iterations)"),
+            std::string::npos)
+      << message;
+}
+
+TEST(AccelerationSteering, AThrottleBoundThatStopsTheSolutionIsNamed) {
+  // The root needs ETA = 2; GAMAX(2) = 1.5 holds it (ETA is dimensionless: no unit).
+  AccelerationSteering steering = two_equations(1e-12);
+  steering.controls[1].upper = 1.5;
+  const std::string message = failure(steering, Coupled{});
+  EXPECT_NE(message.find("GUIDANCE_STEERING_LIMIT_REACHED"), std::string::npos) << message;
+  EXPECT_NE(message.find("ETA is held at its bound: the upper bound GAMAX(2) = 1.5"), std::string::npos) << message;
+  // A lower bound: the target y1 = -1.5 needs ALPHA = -30 deg, below GAMIN(1) = -1e-1 rad
+  // (-5.72957795 deg).
+  steering = two_equations(1e-12);
+  steering.controls[0].lower = -0.1;
+  steering.equations[0].target = -1.5;
+  const std::string lower = failure(steering, Coupled{});
+  EXPECT_NE(lower.find("GUIDANCE_STEERING_LIMIT_REACHED"), std::string::npos) << lower;
+  EXPECT_NE(lower.find("ALPHA is held at its bound: the lower bound GAMIN(1) = -5.72957795 deg"), std::string::npos)
+      << lower;
 }
 
 TEST(AccelerationSteering, TheIterationLimitIsReported) {

@@ -22,11 +22,12 @@ inline constexpr MessageSpec steering_no_authority{
     "controls are singular (an equation does not depend on them, e.g. no thrust for the throttle or "
     "no dynamic pressure for the angles): {0}; controls {1}"};
 
-// {0} the equations and residuals, {1} the controls, {2} the control at its bound
+// {0} the equations and residuals, {1} the controls, {2} each control that a bound stops, with the
+// bound ("ALPHA is held at its bound: the upper bound GAMAX(1) = 10 deg"), {3} iterations
 inline constexpr MessageSpec steering_limit_reached{
     "GUIDANCE_STEERING_LIMIT_REACHED", Severity::error,
     "generalized acceleration steering cannot meet its equations within the controls' bounds "
-    "(GAMIN, GAMAX): {0}; controls {1}; {2} is held at its bound"};
+    "(GAMIN, GAMAX): {0}; controls {1}; {2} (after {3} iterations)"};
 
 // {0} the rate option (RATOPT)
 inline constexpr MessageSpec rate_option_singular{
