@@ -1,5 +1,7 @@
 openpost_add_domain(atmosphere
   SOURCES
+    # the interface's altitude range (ATMOUT)
+    atmosphere.cpp
     # layered hydrostatics shared by the standard and Patrick AFB atmospheres
     hydrostatics.cpp
     thermosphere_1962.cpp

@@ -92,8 +92,12 @@ std::optional<math::Table1D> optional_table(const std::optional<math::TableSpec>
 
 std::unique_ptr<Atmosphere> build(const NoAtmosphereSettings&) { return std::make_unique<VacuumAtmosphere>(); }
 std::unique_ptr<Atmosphere> build(const Us1962Settings& s) { return std::make_unique<Us1962Atmosphere>(s); }
-std::unique_ptr<Atmosphere> build(const Us1976Settings& s) { return std::make_unique<Us1976Atmosphere>(s.constants); }
-std::unique_ptr<Atmosphere> build(const Patrick1963Settings&) { return std::make_unique<Patrick1963Atmosphere>(); }
+std::unique_ptr<Atmosphere> build(const Us1976Settings& s) {
+  return std::make_unique<Us1976Atmosphere>(s.constants, s.outside);
+}
+std::unique_ptr<Atmosphere> build(const Patrick1963Settings& s) {
+  return std::make_unique<Patrick1963Atmosphere>(Patrick1963Atmosphere::tabulated_rows(), s.outside);
+}
 std::unique_ptr<Atmosphere> build(const ExponentialSettings& s) { return std::make_unique<ExponentialAtmosphere>(s); }
 std::unique_ptr<Atmosphere> build(const TableAtmosphereSettings& s) {
   return std::make_unique<TableAtmosphere>(s, math::Table1D::from_spec(s.pressure_Pa),

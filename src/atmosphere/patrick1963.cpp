@@ -27,7 +27,7 @@ math::Table1D make_log_column(std::span<const Patrick1963Row> rows, const char* 
   spec.name = name;
   spec.argument_names = {"ALTITO"};
   spec.interpolation = math::Interpolation::cubic;
-  spec.outside = math::OutOfRange::extrapolate;  // below sea level; evaluate() takes over above
+  spec.outside = math::OutOfRange::extrapolate;  // never used: evaluate() admits the table's range and takes over above
   spec.breakpoints.emplace_back();
   for (const Patrick1963Row& row : rows) {
     spec.breakpoints[0].push_back(row.altitude_m);
@@ -56,13 +56,15 @@ AtmosphereState state(double pressure, double density, double temperature) {
 
 }  // namespace
 
-Patrick1963Atmosphere::Patrick1963Atmosphere(std::span<const Patrick1963Row> rows)
-    : log_pressure_(make_log_column(rows, "PATRICK1963 ln p", true)),
+Patrick1963Atmosphere::Patrick1963Atmosphere(std::span<const Patrick1963Row> rows, AltitudeOutside outside)
+    : Atmosphere("PATRICK1963", AltitudeRange{.floor_m = rows.front().altitude_m}, outside),
+      log_pressure_(make_log_column(rows, "PATRICK1963 ln p", true)),
       log_density_(make_log_column(rows, "PATRICK1963 ln rho", false)),
       table_top_m_(rows.back().altitude_m),
       upper_(make_upper_layers(rows.back())) {}
 
-AtmosphereState Patrick1963Atmosphere::evaluate(double altitude_m) const {
+AtmosphereState Patrick1963Atmosphere::evaluate(double requested_altitude_m) const {
+  const double altitude_m = admitted_altitude_m(requested_altitude_m);
   if (altitude_m <= table_top_m_) {
     const double pressure = std::exp(log_pressure_.interpolate({altitude_m}));
     const double density = std::exp(log_density_.interpolate({altitude_m}));

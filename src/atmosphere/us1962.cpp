@@ -92,7 +92,8 @@ std::vector<LayerBase> standard_geometric_layers(double pressure_at_90_km_Pa) {
 }  // namespace
 
 Us1962Atmosphere::Us1962Atmosphere(const Us1962Settings& settings)
-    : radius_m_(settings.geopotential_radius_m),
+    : Atmosphere("US1962", AltitudeRange{.floor_m = kUs1962Floor_m}, settings.outside),
+      radius_m_(settings.geopotential_radius_m),
       below_(settings.thermosphere == Us1962Thermosphere::post_table_iv1
                  ? GeopotentialLayers(post_layers())
                  : GeopotentialLayers::chained(standard_geopotential_layers())) {
@@ -102,7 +103,8 @@ Us1962Atmosphere::Us1962Atmosphere(const Us1962Settings& settings)
   }
 }
 
-AtmosphereState Us1962Atmosphere::evaluate(double altitude_m) const {
+AtmosphereState Us1962Atmosphere::evaluate(double requested_altitude_m) const {
+  const double altitude_m = admitted_altitude_m(requested_altitude_m);
   const TemperaturePressure tp = above_90_km_ && altitude_m >= kGeometricFrom_m
                                      ? above_90_km_->at(altitude_m)
                                      : below_.at(geopotential_altitude_m(altitude_m, radius_m_));  // Eq. IV-6

@@ -68,12 +68,14 @@ math::Table1D make_molecular_weight_ratio() {
 
 }  // namespace
 
-Us1976Atmosphere::Us1976Atmosphere(Us1976Constants constants)
-    : gas_constant_J_kg_K_(sea_level(constants).gas_constant_J_kg_K),
+Us1976Atmosphere::Us1976Atmosphere(Us1976Constants constants, AltitudeOutside outside)
+    : Atmosphere("US1976", AltitudeRange{.floor_m = kUs1976Floor_m}, outside),
+      gas_constant_J_kg_K_(sea_level(constants).gas_constant_J_kg_K),
       layers_(make_layers(sea_level(constants))),
       molecular_weight_ratio_(make_molecular_weight_ratio()) {}
 
-AtmosphereState Us1976Atmosphere::evaluate(double altitude_m) const {
+AtmosphereState Us1976Atmosphere::evaluate(double requested_altitude_m) const {
+  const double altitude_m = admitted_altitude_m(requested_altitude_m);
   if (altitude_m >= kThermosphereBase_m) return thermosphere_.evaluate(altitude_m);
   const TemperaturePressure tp = layers_.at(geopotential_altitude_m(altitude_m));  // T_M and p
   const double ratio = altitude_m > kMolecularWeightVaries_m ? molecular_weight_ratio_.interpolate({altitude_m}) : 1.0;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <variant>
+
 #include "deck_builder.hpp"
 #include "openpost/atmosphere/factory.hpp"
 #include "openpost/input/deck_messages.hpp"
@@ -71,6 +73,15 @@ class Builder {
     }
     if (auto* us76 = std::get_if<atmosphere::Us1976Settings>(&s))
       if (phase_.inputs.text(input_id("ATM76")) == "ENGLISH") us76->constants = atmosphere::Us1976Constants::english_tables;
+    // ATMOUT: what the models with a floor do below it (CLAMP, the default, or ERROR).
+    const atmosphere::AltitudeOutside outside = phase_.inputs.text(input_id("ATMOUT")) == "ERROR"
+                                                    ? atmosphere::AltitudeOutside::error
+                                                    : atmosphere::AltitudeOutside::clamp;
+    std::visit(
+        [&](auto& model) {
+          if constexpr (requires { model.outside; }) model.outside = outside;
+        },
+        s);
     if (auto* e = std::get_if<atmosphere::ExponentialSettings>(&s)) {
       e->reference_density_kg_m3 = *phase_.inputs.real(input_id("RHO0"));
       e->scale_height_m = *phase_.inputs.real(input_id("HSCALE"));

@@ -87,6 +87,11 @@ openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTIT
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 1.5 s: table 'CD': argument MACH"
   run ${run_decks}/failure_table_range.deck -o ${run_dir}/failure)
+# An atmosphere asked below its floor under ATMOUT = 'ERROR' stops the flight as a table under
+# OUTSIDE = 'ERROR' does (issue 18): the 1976 model's floor is -5 km, crossed after 14 s.
+openpost_cli_test(run_atmosphere_floor_error 4
+  "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 14 s: atmosphere 'US1976': altitude ALTITO = -500[0-9.]* m is outside the model's range \\[-5000, inf\\] m \\(ATMOUT = 'ERROR'\\)"
+  run ${run_decks}/atmosphere_floor_error.deck -o ${run_dir}/atmosphere_floor_error)
 openpost_cli_test(vars_all 0 "ALTITO +m \\| ft +position +altitude above the oblate surface" vars)
 openpost_cli_test(vars_word 0 "^NAME[^\n]*\nDYNP [^\n]*dynamic pressure[^\n]*\n$" vars DYNP)
 openpost_cli_test(vars_no_match 1 "no variable matches 'ALTTIO'; did you mean 'ALTITO'" vars ALTTIO)

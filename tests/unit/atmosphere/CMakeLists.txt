@@ -6,6 +6,7 @@ openpost_add_unit_tests(atmosphere
   patrick1963_test.cpp
   simple_models_test.cpp
   factory_test.cpp
+  altitude_range_test.cpp
   wind_test.cpp
 )
 target_compile_definitions(openpost_atmosphere_tests PRIVATE

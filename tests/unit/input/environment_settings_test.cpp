@@ -151,5 +151,23 @@ TEST(EnvironmentSettings, Atm62StandardKeepsTheStandardsRadiusWhateverThePlanet)
   EXPECT_NEAR(standard_T, 223.25209264797857, 1e-9);
 }
 
+TEST(EnvironmentSettings, AtmoutSetsTheAltitudePolicyOfTheModelsWithAFloor) {
+  // ATMOUT = 'ERROR' reaches US1976, US1962 and PATRICK1963; the default is CLAMP.
+  for (const std::string model : {"US1976", "US1962", "PATRICK1963"}) {
+    for (const bool error : {false, true}) {
+      const std::string text = "$GENDAT ATMOS = '" + model + "'," + (error ? " ATMOUT = 'ERROR'," : "") +
+                               " GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 1 $END\n";
+      Diagnostics d;
+      const auto deck = read_deck_text(text, "atmout.deck", d);
+      ASSERT_TRUE(deck.has_value()) << (d.empty() ? "" : format_diagnostic(d.items().front()));
+      const auto env = environment_settings(*deck, deck->phases[0], d);
+      ASSERT_TRUE(env.has_value());
+      const auto atmosphere = atmosphere::make_atmosphere(env->atmosphere);
+      SCOPED_TRACE(model + (error ? " ERROR" : " CLAMP"));
+      EXPECT_EQ(atmosphere->outside(), error ? atmosphere::AltitudeOutside::error : atmosphere::AltitudeOutside::clamp);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace openpost::input

@@ -25,6 +25,12 @@ inline constexpr MessageSpec wind_argument_mismatch{
     "WIND_ARGUMENT_MISMATCH", Severity::error,
     "wind table '{0}' takes '{1}' but wind table '{2}' takes '{3}'; all wind tables share one argument"};
 
-inline constexpr std::array all_messages{setting_invalid, name_unknown, wind_table_missing, wind_argument_mismatch};
+// {0} model (ATMOS), {1} altitude (m), {2} floor (m), {3} ceiling (m)
+inline constexpr MessageSpec altitude_out_of_range{
+    "ATMOSPHERE_ALTITUDE_OUT_OF_RANGE", Severity::error,
+    "atmosphere '{0}': altitude ALTITO = {1} m is outside the model's range [{2}, {3}] m (ATMOUT = 'ERROR')"};
+
+inline constexpr std::array all_messages{setting_invalid, name_unknown, wind_table_missing, wind_argument_mismatch,
+                                         altitude_out_of_range};
 
 }  // namespace openpost::atmosphere::messages

@@ -3,6 +3,7 @@
 // Table IV-3), reconstructed, because POST's polynomial coefficients (Table IV-2) are missing
 // from our copy of the manual (numerical_data.md 2.1). docs/atmosphere.md says exactly what is
 // reconstructed. By altitude h (geometric, m):
+//   below 0 km:        the sea-level values (counted), or an error: AltitudeOutside.
 //   0 to 66 km:        the tabulated p and rho (patrick1963_data.cpp), ln p and ln rho
 //                      interpolated by the cubic of math::Table; T = p / (rho R*/M0).
 //   66 to 83.004 km:   a bridge with no data behind it: T linear from the tabulated 66-km value
@@ -32,7 +33,9 @@ class Patrick1963Atmosphere final : public Atmosphere {
  public:
   // The tabulated levels, or any strictly increasing subset of at least four (tests thin the
   // table to measure its interpolation error); the bridge starts at the last one.
-  explicit Patrick1963Atmosphere(std::span<const Patrick1963Row> rows = tabulated_rows());
+  // Below the first level (sea level for the tabulated rows), `outside` says (AltitudeOutside).
+  explicit Patrick1963Atmosphere(std::span<const Patrick1963Row> rows = tabulated_rows(),
+                                 AltitudeOutside outside = AltitudeOutside::clamp);
 
   [[nodiscard]] AtmosphereState evaluate(double altitude_m) const override;
 

@@ -7,6 +7,7 @@
 #include <optional>
 #include <variant>
 
+#include "openpost/atmosphere/altitude_range.hpp"
 #include "openpost/atmosphere/gas.hpp"
 #include "openpost/math/table_spec.hpp"
 
@@ -30,6 +31,9 @@ struct Us1962Settings {
   // R of Eq. IV-6. POST uses the planet's mean radius (RE + RP)/2 (6367.47 km for Fisher 1960);
   // the standard and its published tables use r0 = 6356.766 km, the default.
   double geopotential_radius_m = kStandardEarthRadius_m;
+  // Below the floor, -5 km (the 1962 standard's lowest altitude; Table IV-1 starts at sea level);
+  // above 700 km the model is isothermal by definition (Table IV-1's last L_MB = 0): no ceiling.
+  AltitudeOutside outside = AltitudeOutside::clamp;
 };
 
 // The sea-level constants the 1976 standard's 0-86 km layers are evaluated with (ATM76).
@@ -45,11 +49,18 @@ enum class Us1976Constants {
 // ATMOS = 'US1976': the 1976 standard, 0-86 km layers and the 86-1000 km thermosphere.
 struct Us1976Settings {
   Us1976Constants constants = Us1976Constants::si;
+  // Below the floor, -5 km (the standard's lowest altitude); above 1000 km the model continues
+  // isothermally (us1976_thermosphere.hpp): no ceiling.
+  AltitudeOutside outside = AltitudeOutside::clamp;
 };
 
 // ATMOS = 'PATRICK1963': the 1963 Patrick AFB reference atmosphere (Eq. IV-11 to IV-15),
 // reconstructed as docs/atmosphere.md describes.
-struct Patrick1963Settings {};
+struct Patrick1963Settings {
+  // Below the floor, sea level (the table's first level); above 700 km the model is isothermal by
+  // definition (Eq. IV-11 region 4): no ceiling.
+  AltitudeOutside outside = AltitudeOutside::clamp;
+};
 
 // ATMOS = 'EXPONENTIAL': rho = rho0 exp(-(h - h0)/H).
 struct ExponentialSettings {

@@ -13,6 +13,9 @@
 
 namespace openpost::atmosphere {
 
+// The 1962 standard's lowest altitude (geometric): below it, Us1962Settings::outside.
+inline constexpr double kUs1962Floor_m = -5000.0;
+
 class Us1962Atmosphere final : public Atmosphere {
  public:
   explicit Us1962Atmosphere(const Us1962Settings& settings);

@@ -6,7 +6,8 @@
 // Us1976Thermosphere. The speed of sound is (gamma R* T / M)^(1/2) with M from the model (the
 // standard tabulates it only to 86 km); the viscosity is Sutherland's law at the kinetic T.
 // Below 86 km the sea-level constants are the SI definition's or the English tables' rounded
-// ones (Us1976Constants); the thermosphere is the same for both.
+// ones (Us1976Constants); the thermosphere is the same for both. Below -5 km, the standard's
+// floor: the values at -5 km, counted, or an error (AltitudeOutside).
 
 #include "openpost/atmosphere/atmosphere.hpp"
 #include "openpost/atmosphere/hydrostatics.hpp"
@@ -16,9 +17,13 @@
 
 namespace openpost::atmosphere {
 
+// The standard's lowest altitude (geometric): below it, Us1976Settings::outside.
+inline constexpr double kUs1976Floor_m = -5000.0;
+
 class Us1976Atmosphere final : public Atmosphere {
  public:
-  explicit Us1976Atmosphere(Us1976Constants constants = Us1976Constants::si);
+  explicit Us1976Atmosphere(Us1976Constants constants = Us1976Constants::si,
+                            AltitudeOutside outside = AltitudeOutside::clamp);
 
   [[nodiscard]] AtmosphereState evaluate(double altitude_m) const override;
 

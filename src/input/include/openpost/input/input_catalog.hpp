@@ -27,6 +27,7 @@ inline constexpr std::array<std::string_view, 6> kAtmospheres = {"NONE", "US1962
                                                                  "EXPONENTIAL", "TABLE"};
 inline constexpr std::array<std::string_view, 2> kUs1962Forms = {"POST", "STANDARD"};
 inline constexpr std::array<std::string_view, 2> kUs1976Constants = {"SI", "ENGLISH"};
+inline constexpr std::array<std::string_view, 2> kAtmosphereOutside = {"CLAMP", "ERROR"};
 inline constexpr std::array<std::string_view, 3> kAeroForms = {"NONE", "LIFTDRAG", "AXIALNORMAL"};
 inline constexpr std::array<std::string_view, 5> kIntegrators = {"RK4", "RK8", "ADAMS", "LAPLACE", "ENCKE"};
 inline constexpr std::array<std::string_view, 2> kEnckeMethods = {"RK4", "RK8"};
@@ -134,6 +135,8 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
         .about("atmosphere", "US1962: POST's form (Table IV-1 above 90 km, Eq. IV-6 with R = (RE + RP)/2 of the planet), or the 1962 standard's own (r0 = 6356.766 km)"),
     typed_input("ATM76", V::choice).one_of(kUs1976Constants).defaults("'SI'")
         .about("atmosphere", "US1976 sea-level constants: the SI definition, or the English tables' rounded P0, rho0, g0"),
+    typed_input("ATMOUT", V::choice).one_of(kAtmosphereOutside).defaults("'CLAMP'")
+        .about("atmosphere", "below the floor of US1962, US1976 (-5 km) or PATRICK1963 (0 km): hold the floor's values (counted), or stop with an error"),
     real_input("RHO0", D::density).above(0.0).defaults("1.225")
         .about("atmosphere", "EXPONENTIAL: density at HREF"),
     real_input("HSCALE", D::length).above(0.0).defaults("7200.0").about("atmosphere", "EXPONENTIAL: scale height"),

@@ -13,7 +13,6 @@
 //   double value = cd->evaluate({mach});           // table value x MULT constant
 
 #include <array>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -23,6 +22,7 @@
 #include <vector>
 
 #include "openpost/core/diagnostic.hpp"
+#include "openpost/math/clamp_counter.hpp"
 #include "openpost/math/table_spec.hpp"
 
 namespace openpost::math {
@@ -38,25 +38,6 @@ bool check_table_spec(const TableSpec& spec, std::size_t argument_count, Diagnos
 template <std::size_t N>
 [[nodiscard]] std::optional<Table<N>> make_table(const TableSpec& spec, Diagnostics& out);
 
-namespace detail {
-// A counter that `const` evaluation may bump from several threads. Copies take the current
-// count, so a copied table carries its history; relaxed order suffices for a pure tally.
-class ClampCounter {
- public:
-  ClampCounter() = default;
-  ClampCounter(const ClampCounter& other) : count_(other.value()) {}
-  ClampCounter& operator=(const ClampCounter& other) {
-    count_.store(other.value(), std::memory_order_relaxed);
-    return *this;
-  }
-
-  void increment() const { count_.fetch_add(1, std::memory_order_relaxed); }
-  [[nodiscard]] std::uint64_t value() const { return count_.load(std::memory_order_relaxed); }
-
- private:
-  mutable std::atomic<std::uint64_t> count_{0};
-};
-}  // namespace detail
 
 template <std::size_t N>
 class Table {
@@ -117,7 +98,7 @@ class Table {
   OutOfRange outside_ = OutOfRange::clamp;
   TableMultiplier multiplier_;
   SourceLoc loc_;
-  detail::ClampCounter clamp_counter_;
+  ClampCounter clamp_counter_;
 };
 
 using Table1D = Table<1>;
