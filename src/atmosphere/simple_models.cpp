@@ -41,4 +41,10 @@ AtmosphereState TableAtmosphere::evaluate(double altitude_m) const {
   return {pressure, density, temperature, sound, sutherland_viscosity_Pa_s(temperature, sutherland_)};
 }
 
+void TableAtmosphere::add_clamp_counts(math::TableClampCounts& counts) const {
+  for (const math::Table1D* table : {&pressure_, &temperature_, density_ ? &*density_ : nullptr,
+                                     speed_of_sound_ ? &*speed_of_sound_ : nullptr})
+    if (table) math::add_clamp_count(counts, table->name(), table->clamp_count());
+}
+
 }  // namespace openpost::atmosphere

@@ -104,4 +104,9 @@ Wind make_wind(const WindSettings& settings) {
   return std::move(*wind);
 }
 
+void Wind::add_clamp_counts(math::TableClampCounts& counts) const {
+  for (const std::optional<math::Table1D>* table : {&first_, &second_, &down_})
+    if (*table) math::add_clamp_count(counts, (*table)->name(), (*table)->clamp_count());
+}
+
 }  // namespace openpost::atmosphere

@@ -16,4 +16,6 @@ openpost_add_domain(dynamics
     attitude_rates.cpp
     # instantaneous velocity additions at events (Eqs. VI-15 to VI-17)
     impulse.cpp
+    # the phase's clamped table look-ups, for the end-of-run report
+    clamp_counts.cpp
   DEPENDS core math planet atmosphere vehicle guidance orbit auxiliary)

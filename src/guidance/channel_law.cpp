@@ -38,4 +38,9 @@ double commanded_angle(const ChannelLaw& law, const VariableValues& values) {
 
 std::vector<VariableId> variables_read(const ChannelLaw& law) { return std::visit(Reads{}, law); }
 
+void add_clamp_counts(const ChannelLaw& law, math::TableClampCounts& counts) {
+  if (const auto* table_law = std::get_if<TableLaw>(&law))
+    math::add_clamp_count(counts, table_law->table.name(), table_law->table.clamp_count());
+}
+
 }  // namespace openpost::guidance

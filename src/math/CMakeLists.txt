@@ -7,4 +7,6 @@ openpost_add_domain(math
     # tables (STYLE.md P9)
     table.cpp
     variable_table.cpp
+    # the clamped look-ups' tally and their collection by name
+    clamp_counter.cpp
   DEPENDS core)

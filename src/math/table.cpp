@@ -172,6 +172,14 @@ std::optional<AnyTable> make_any_table(const TableSpec& spec, Diagnostics& out) 
   }
 }
 
+const std::string& table_name(const AnyTable& table) {
+  return std::visit([](const auto& t) -> const std::string& { return t.name(); }, table);
+}
+
+std::uint64_t clamp_count(const AnyTable& table) {
+  return std::visit([](const auto& t) { return t.clamp_count(); }, table);
+}
+
 template <std::size_t N>
 Table<N>::Table(const TableSpec& valid_spec)
     : name_(valid_spec.name),

@@ -10,4 +10,6 @@ openpost_add_domain(vehicle
     heating.cpp
     # static trim (manual Eqs. VI-18 to VI-26)
     trim.cpp
+    # the tables' clamped look-ups, collected for the end-of-run report
+    clamp_counts.cpp
   DEPENDS core math)

@@ -8,12 +8,16 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "openpost/atmosphere/factory.hpp"
 #include "openpost/atmosphere/patrick1963.hpp"
 #include "openpost/atmosphere/us1962.hpp"
 #include "openpost/atmosphere/us1976.hpp"
+#include "openpost/atmosphere/wind.hpp"
 #include "openpost/core/diagnostic.hpp"
 
 namespace openpost::atmosphere {
@@ -106,6 +110,57 @@ TEST(AltitudeRange, TheFactoryPassesThePolicyOnAndTheOtherModelsHaveNoRange) {
   EXPECT_EQ(exponential->altitude_range().floor_m, -std::numeric_limits<double>::infinity());
   (void)exponential->evaluate(-1.0e5);
   EXPECT_EQ(exponential->clamp_count(), 0u);
+}
+
+math::TableSpec counted_altitude_table(const char* name, std::vector<double> values) {
+  math::TableSpec spec;
+  spec.name = name;
+  spec.argument_names = {"ALTITO"};
+  spec.breakpoints = {{0.0, 10000.0}};
+  spec.values = std::move(values);
+  spec.outside = math::OutOfRange::clamp_count;  // the deck's OUTSIDE = 'CLAMP'
+  return spec;
+}
+
+TEST(AltitudeRange, ClampCountsAreCollectedUnderTheModelsAndTablesNames) {
+  // The end-of-run report's entries (issue 18): the floor's count under the model's name.
+  const Us1976Atmosphere us76;
+  (void)us76.evaluate(-6000.0);
+  (void)us76.evaluate(-7000.0);
+  (void)us76.evaluate(1000.0);
+  math::TableClampCounts counts;
+  us76.add_clamp_counts(counts);
+  ASSERT_EQ(counts.size(), 1U);
+  EXPECT_EQ(counts[0].table, "US1976");
+  EXPECT_EQ(counts[0].count, 2U);
+
+  // A tabulated atmosphere: its tables' counts under their names (0 to 10 km; 12 km is above).
+  TableAtmosphereSettings table;
+  table.pressure_Pa = counted_altitude_table("P", {101325.0, 26500.0});
+  table.temperature_K = counted_altitude_table("T", {288.15, 223.25});
+  const auto tabulated = make_atmosphere(table);
+  (void)tabulated->evaluate(12000.0);
+  (void)tabulated->evaluate(5000.0);
+  math::TableClampCounts table_counts;
+  tabulated->add_clamp_counts(table_counts);
+  ASSERT_EQ(table_counts.size(), 2U);
+  EXPECT_EQ(table_counts[0].table, "P");
+  EXPECT_EQ(table_counts[0].count, 1U);
+  EXPECT_EQ(table_counts[1].table, "T");
+  EXPECT_EQ(table_counts[1].count, 1U);
+
+  // A wind table: 3 look-ups beyond 10 km.
+  Diagnostics diags;
+  const auto wind = make_wind(WindComponentSettings{counted_altitude_table("WN", {0.0, 10.0}), std::nullopt,
+                                                    std::nullopt},
+                              diags);
+  ASSERT_TRUE(wind.has_value());
+  for (const double h : {11000.0, 20000.0, 5000.0, 30000.0}) (void)wind->wind_G(h);
+  math::TableClampCounts wind_counts;
+  wind->add_clamp_counts(wind_counts);
+  ASSERT_EQ(wind_counts.size(), 1U);
+  EXPECT_EQ(wind_counts[0].table, "WN");
+  EXPECT_EQ(wind_counts[0].count, 3U);
 }
 
 }  // namespace

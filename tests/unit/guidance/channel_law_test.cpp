@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "openpost/guidance/channel_law.hpp"
 #include "openpost/math/table.hpp"
@@ -36,6 +37,31 @@ TEST(TableLaw, InterpolatesItsTableTimesTheMultiplier) {
                                                  .multiplier_variable = variable_id("DYNP")}};
   EXPECT_NEAR(commanded_angle(law, values), 0.25, 1e-16);
   EXPECT_EQ(variables_read(law).size(), 2u);
+}
+
+TEST(TableLaw, CountsItsClampedLookUpsForTheRunsReport) {
+  // MACH 5 and 1 are outside [2, 4] under OUTSIDE = 'CLAMP': 2 look-ups counted, under the NAME
+  // (issue 18); a polynomial law has no table and adds nothing.
+  math::TableSpec spec;
+  spec.name = "ALPHA_OF_MACH";
+  spec.breakpoints = {{2.0, 4.0}};
+  spec.values = {0.1, 0.3};
+  spec.outside = math::OutOfRange::clamp_count;
+  const ChannelLaw law = TableLaw{.table = math::VariableTable{.table = math::Table1D::from_spec(spec),
+                                                              .arguments = {variable_id("MACH")},
+                                                              .multiplier_variable = std::nullopt}};
+  VariableValues values;
+  for (const double mach : {5.0, 3.0, 1.0}) {
+    values[variable_id("MACH")] = mach;
+    (void)commanded_angle(law, values);
+  }
+  EXPECT_EQ(commanded_angle(law, values), 0.1);  // held at X(1) = 2: a third clamped look-up
+  math::TableClampCounts counts;
+  add_clamp_counts(law, counts);
+  add_clamp_counts(ChannelLaw{PolynomialLaw{}}, counts);
+  ASSERT_EQ(counts.size(), 1u);
+  EXPECT_EQ(counts[0].table, "ALPHA_OF_MACH");
+  EXPECT_EQ(counts[0].count, 3u);
 }
 
 TEST(PiecewiseLinearLaw, GoesFromItsStartAngleToItsValueAtTheEvent) {

@@ -235,6 +235,35 @@ TEST(TableOutOfRange, ClampCountCountsClampedEvaluations) {
   EXPECT_EQ(table.clamp_count(), 2U);
 }
 
+TEST(TableOutOfRange, ClampCountsAreCollectedByTableName) {
+  // The counts a run reports (issue 18): per table NAME, builds of one table summed, zeros left out.
+  TableSpec spec = spec_from<1>({xs}, [](const std::array<double, 1>& p) { return p[0]; }, Interpolation::linear,
+                                OutOfRange::clamp_count);
+  spec.name = "CD";
+  Diagnostics diags;
+  const auto any = make_any_table(spec, diags);
+  ASSERT_TRUE(any.has_value());
+  const AnyTable first = *any;   // the table as two phases build it: two tables, one name
+  const AnyTable second = *any;
+  (void)std::get<Table1D>(first).evaluate({-5.0});   // below X(1) = -1: clamped
+  (void)std::get<Table1D>(first).evaluate({0.5});    // inside
+  (void)std::get<Table1D>(second).evaluate({4.0});   // above the last X, 3: clamped
+  (void)std::get<Table1D>(second).evaluate({40.0});  // clamped
+  EXPECT_EQ(table_name(first), "CD");
+  EXPECT_EQ(clamp_count(first), 1U);
+  EXPECT_EQ(clamp_count(second), 2U);
+  TableClampCounts counts;
+  add_clamp_count(counts, table_name(first), clamp_count(first));
+  add_clamp_count(counts, "CL", 0);  // nothing clamped: no entry
+  add_clamp_count(counts, table_name(second), clamp_count(second));
+  add_clamp_count(counts, "CY", 7);
+  ASSERT_EQ(counts.size(), 2U);
+  EXPECT_EQ(counts[0].table, "CD");
+  EXPECT_EQ(counts[0].count, 3U);  // 1 + 2
+  EXPECT_EQ(counts[1].table, "CY");
+  EXPECT_EQ(counts[1].count, 7U);
+}
+
 TEST(TableOutOfRange, ClampCountIsExactWhenOneTableIsSharedByThreads) {
   const auto table = Table1D::from_spec(spec_from<1>(
       {xs}, [](const std::array<double, 1>& p) { return p[0]; }, Interpolation::linear, OutOfRange::clamp_count));

@@ -8,4 +8,6 @@ openpost_add_unit_tests(vehicle
   heating_test.cpp
   # static trim (manual Eqs. VI-18 to VI-26)
   trim_test.cpp
+  # the tables' clamped look-ups, by name
+  clamp_counts_test.cpp
 )

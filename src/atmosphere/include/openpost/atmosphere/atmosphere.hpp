@@ -37,6 +37,11 @@ class Atmosphere {
   [[nodiscard]] AltitudeOutside outside() const { return outside_; }
   // The evaluations clamped to altitude_range() so far (under AltitudeOutside::clamp).
   [[nodiscard]] std::uint64_t clamp_count() const { return clamp_counter_.value(); }
+  // Adds the model's clamped look-ups to `counts` for the end-of-run report: clamp_count() under
+  // the model's name ("US1976"), and a tabulated model's tables' under their NAMEs.
+  virtual void add_clamp_counts(math::TableClampCounts& counts) const {
+    math::add_clamp_count(counts, name_, clamp_count());
+  }
 
  protected:
   // A model defined in `range` only; `name` (static storage: the deck name, "US1976") is in the

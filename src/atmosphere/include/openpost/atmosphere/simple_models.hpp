@@ -41,6 +41,8 @@ class TableAtmosphere final : public Atmosphere {
                   std::optional<math::Table1D> density, std::optional<math::Table1D> speed_of_sound);
 
   [[nodiscard]] AtmosphereState evaluate(double altitude_m) const override;
+  // Its tables' clamped look-ups (each table's own OUTSIDE), by NAME.
+  void add_clamp_counts(math::TableClampCounts& counts) const override;
 
  private:
   double gamma_;

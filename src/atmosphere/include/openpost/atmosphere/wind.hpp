@@ -48,6 +48,8 @@ class Wind {
   [[nodiscard]] bool calm() const { return mode_ == Mode::calm; }
   // The tables' argument name (ARGS), empty if they name none (then: the oblate altitude).
   [[nodiscard]] const std::string& argument_name() const { return argument_name_; }
+  // Adds its tables' clamped look-ups (deck OUTSIDE = 'CLAMP') to `counts`, by table NAME.
+  void add_clamp_counts(math::TableClampCounts& counts) const;
 
  private:
   enum class Mode { calm, components, speed_azimuth };

@@ -67,4 +67,8 @@ using ChannelLaw = std::variant<PolynomialLaw, TableLaw, PiecewiseLinearLaw, Fee
 // feedback function and rate), for the phase set-up's checks.
 [[nodiscard]] std::vector<VariableId> variables_read(const ChannelLaw& law);
 
+// A table law's clamped look-ups (deck OUTSIDE = 'CLAMP') added to `counts` by table NAME; the
+// other laws have no table and add nothing.
+void add_clamp_counts(const ChannelLaw& law, math::TableClampCounts& counts);
+
 }  // namespace openpost::guidance

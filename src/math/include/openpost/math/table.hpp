@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -110,6 +111,12 @@ using AnyTable = std::variant<Table1D, Table2D, Table3D>;
 
 // Builds a Table1D/2D/3D according to the number of breakpoint lists in `spec`.
 [[nodiscard]] std::optional<AnyTable> make_any_table(const TableSpec& spec, Diagnostics& out);
+
+// The table's NAME and its clamped look-ups (Table::clamp_count), whatever its argument count;
+// add_clamp_count (clamp_counter.hpp) collects them.
+[[nodiscard]] const std::string& table_name(const AnyTable& table);
+[[nodiscard]] std::uint64_t clamp_count(const AnyTable& table);
+
 
 extern template class Table<1>;
 extern template class Table<2>;

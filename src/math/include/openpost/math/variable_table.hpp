@@ -4,7 +4,9 @@
 // evaluated. The aerodynamic, engine, trim and heating coefficients (vehicle::CoefficientSum) and
 // the steering tables (guidance::TableLaw) are made of these.
 
+#include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "openpost/core/variable_values.hpp"
@@ -24,6 +26,10 @@ struct VariableTable {
 
   // The variables it reads: the arguments, then the multiplier's.
   [[nodiscard]] std::vector<VariableId> reads() const;
+
+  // The table's NAME, and the look-ups it clamped so far (under deck OUTSIDE = 'CLAMP').
+  [[nodiscard]] const std::string& name() const { return table_name(table); }
+  [[nodiscard]] std::uint64_t clamp_count() const { return math::clamp_count(table); }
 };
 
 }  // namespace openpost::math

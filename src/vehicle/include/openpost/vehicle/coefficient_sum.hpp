@@ -58,6 +58,11 @@ class CoefficientSum {
   [[nodiscard]] bool empty() const { return tables_.empty(); }
   [[nodiscard]] std::span<const CoefficientTable> tables() const { return tables_; }
 
+  // Adds each table's clamped look-ups (deck OUTSIDE = 'CLAMP') to `counts`, by table name.
+  void add_clamp_counts(math::TableClampCounts& counts) const {
+    for (const CoefficientTable& t : tables_) math::add_clamp_count(counts, t.name(), t.clamp_count());
+  }
+
  private:
   explicit CoefficientSum(std::vector<CoefficientTable> tables) : tables_(std::move(tables)) {}
   friend std::optional<CoefficientSum> make_coefficient_sum(std::string_view, std::span<const math::TableSpec>,
