@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "openpost/atmosphere/altitude_range.hpp"
 #include "openpost/auxiliary/range.hpp"
 #include "openpost/input/choice.hpp"
 #include "openpost/input/deck.hpp"
@@ -15,6 +16,10 @@ namespace openpost::input::choices {
 inline constexpr std::array kEventTypes{Choice{"PRIMARY", EventType::primary}, Choice{"SECONDARY", EventType::secondary},
                                         Choice{"ROVING", EventType::roving}, Choice{"REPEATING", EventType::repeating}};
 static_assert(maps_every_choice("EVTYPE", kEventTypes));
+
+inline constexpr std::array kAltitudeOutside{Choice{"CLAMP", atmosphere::AltitudeOutside::clamp},
+                                             Choice{"ERROR", atmosphere::AltitudeOutside::error}};
+static_assert(maps_every_choice("ATMOUT", kAltitudeOutside));
 
 inline constexpr std::array kEngineKinds{Choice{"ROCKET", vehicle::EngineKind::rocket},
                                          Choice{"JET", vehicle::EngineKind::jet}};

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <variant>
+
 #include "deck_builder.hpp"
+#include "choices.hpp"
 #include "openpost/atmosphere/factory.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/planet/presets.hpp"
@@ -55,15 +58,29 @@ class Builder {
     return *planet::gravity_settings_named(phase_.inputs.text_or_default(input_id("GRAV")));
   }
 
-  atmosphere::AtmosphereSettings atmosphere() {
+  // `planet` is the phase's planet (planet()): ATM62 = 'POST' takes the geopotential radius of
+  // Eq. IV-6 from it.
+  atmosphere::AtmosphereSettings atmosphere(const planet::PlanetConstants& planet) {
     const std::string name = phase_.inputs.text_or_default(input_id("ATMOS"));
     Diagnostics ignored;  // the name is one of the schema's choices, which are the model's names
     atmosphere::AtmosphereSettings s = *atmosphere::atmosphere_settings_for(name, ignored);
-    if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s))
+    if (auto* us62 = std::get_if<atmosphere::Us1962Settings>(&s)) {
+      // 'STANDARD': the 1962 standard's own form, with its r0 = 6356.766 km (the settings'
+      // default). 'POST': Table IV-1 with R = (RE + RP)/2 of the planet (Eq. IV-6).
       if (phase_.inputs.text(input_id("ATM62")) == "STANDARD")
         us62->thermosphere = atmosphere::Us1962Thermosphere::standard_geometric;
+      else
+        us62->geopotential_radius_m = 0.5 * (planet.equatorial_radius_m + planet.polar_radius_m);
+    }
     if (auto* us76 = std::get_if<atmosphere::Us1976Settings>(&s))
       if (phase_.inputs.text(input_id("ATM76")) == "ENGLISH") us76->constants = atmosphere::Us1976Constants::english_tables;
+    // ATMOUT: what the models with a floor do below it (CLAMP, the default, or ERROR).
+    const atmosphere::AltitudeOutside outside = choice(phase_.inputs, input_id("ATMOUT"), choices::kAltitudeOutside);
+    std::visit(
+        [&](auto& model) {
+          if constexpr (requires { model.outside; }) model.outside = outside;
+        },
+        s);
     if (auto* e = std::get_if<atmosphere::ExponentialSettings>(&s)) {
       e->reference_density_kg_m3 = *phase_.inputs.real(input_id("RHO0"));
       e->scale_height_m = *phase_.inputs.real(input_id("HSCALE"));
@@ -157,7 +174,8 @@ class Builder {
 std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const Phase& phase, Diagnostics& out) {
   const std::size_t errors = out.error_count();
   Builder b(deck, phase, out);
-  EnvironmentSettings s{b.planet(), b.gravity(), b.atmosphere(), b.wind()};
+  const planet::PlanetConstants planet = b.planet();
+  EnvironmentSettings s{planet, b.gravity(), b.atmosphere(planet), b.wind()};
   if (out.error_count() != errors) return std::nullopt;
   Diagnostics model_problems;
   if (!atmosphere::validate_atmosphere(s.atmosphere, model_problems))

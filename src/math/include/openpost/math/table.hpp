@@ -13,16 +13,17 @@
 //   double value = cd->evaluate({mach});           // table value x MULT constant
 
 #include <array>
-#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
 #include "openpost/core/diagnostic.hpp"
+#include "openpost/math/clamp_counter.hpp"
 #include "openpost/math/table_spec.hpp"
 
 namespace openpost::math {
@@ -38,25 +39,6 @@ bool check_table_spec(const TableSpec& spec, std::size_t argument_count, Diagnos
 template <std::size_t N>
 [[nodiscard]] std::optional<Table<N>> make_table(const TableSpec& spec, Diagnostics& out);
 
-namespace detail {
-// A counter that `const` evaluation may bump from several threads. Copies take the current
-// count, so a copied table carries its history; relaxed order suffices for a pure tally.
-class ClampCounter {
- public:
-  ClampCounter() = default;
-  ClampCounter(const ClampCounter& other) : count_(other.value()) {}
-  ClampCounter& operator=(const ClampCounter& other) {
-    count_.store(other.value(), std::memory_order_relaxed);
-    return *this;
-  }
-
-  void increment() const { count_.fetch_add(1, std::memory_order_relaxed); }
-  [[nodiscard]] std::uint64_t value() const { return count_.load(std::memory_order_relaxed); }
-
- private:
-  mutable std::atomic<std::uint64_t> count_{0};
-};
-}  // namespace detail
 
 template <std::size_t N>
 class Table {
@@ -117,7 +99,7 @@ class Table {
   OutOfRange outside_ = OutOfRange::clamp;
   TableMultiplier multiplier_;
   SourceLoc loc_;
-  detail::ClampCounter clamp_counter_;
+  ClampCounter clamp_counter_;
 };
 
 using Table1D = Table<1>;
@@ -129,6 +111,12 @@ using AnyTable = std::variant<Table1D, Table2D, Table3D>;
 
 // Builds a Table1D/2D/3D according to the number of breakpoint lists in `spec`.
 [[nodiscard]] std::optional<AnyTable> make_any_table(const TableSpec& spec, Diagnostics& out);
+
+// The table's NAME and its clamped look-ups (Table::clamp_count), whatever its argument count;
+// add_clamp_count (clamp_counter.hpp) collects them.
+[[nodiscard]] const std::string& table_name(const AnyTable& table);
+[[nodiscard]] std::uint64_t clamp_count(const AnyTable& table);
+
 
 extern template class Table<1>;
 extern template class Table<2>;
