@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <span>
+#include <string_view>
 #include <cstdio>
 #include <optional>
 #include <vector>
 
+#include "openpost/atmosphere/factory.hpp"
 #include "openpost/core/units.hpp"
 #include "openpost/input/schema.hpp"
 #include "openpost/output/atomic_file.hpp"
@@ -18,6 +22,12 @@
 
 namespace openpost::app {
 namespace {
+
+// Whether a clamp count's name is an atmosphere model's (its floor, ATMOUT) rather than a table's.
+bool is_atmosphere_name(std::string_view name) {
+  const std::span<const std::string_view> models = atmosphere::atmosphere_names();
+  return std::find(models.begin(), models.end(), name) != models.end();
+}
 
 // The print list, or, when no phase gives one, the state an analyst looks at first.
 std::vector<VariableId> printed_variables(const input::Deck& deck) {
@@ -73,6 +83,7 @@ output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& 
   summary.reason = result.failure ? fmt::format("{}: {}", result.failure->id, result.reason) : result.reason;
   summary.deck = deck.path;
   summary.units = deck.units;
+  summary.clamped_lookups = result.clamp_counts;
   for (const sim::EventOccurrence& e : result.events) {
     output::EventRecord record{e.number, e.time_s, {}};
     for (const output::Column& c : columns) record.values_si.emplace_back(c, e.values[c.variable]);
@@ -112,6 +123,12 @@ int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, c
   output::write_file_atomically(out_dir / "summary.json", output::summary_json(summary));
 
   print_event_table(result, columns, deck.units);
+  // Data used outside its range (STYLE.md P9): each table and atmosphere floor that clamped, once.
+  for (const math::TableClampCount& c : result.clamp_counts)
+    fmt::print(stderr, "warning: {} '{}' was asked outside its range {} time(s) and held its end value ({}){}\n",
+               is_atmosphere_name(c.table) ? "atmosphere" : "table", c.table, c.count,
+               is_atmosphere_name(c.table) ? "ATMOUT = 'CLAMP'" : "OUTSIDE = 'CLAMP'",
+               search ? ": the search's result used clamped data" : "");
   const bool done = result.end == sim::FlightEnd::final_event;
   fmt::print(done ? stdout : stderr, "{}{}\n", done ? "" : "trajectory aborted: ", result.reason);
   fmt::print("{} steps ({} more while locating events); outputs in {}\n", result.steps, result.trial_steps,

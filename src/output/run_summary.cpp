@@ -68,6 +68,8 @@ std::string summary_json(const RunSummary& summary) {
   out["events"] = ordered_json::array();
   for (const EventRecord& e : summary.events)
     out["events"].push_back({{"event", e.number}, {"time[s]", e.time_s}, {"values", variable_values(e.values_si, summary.units)}});
+  out["clamped_lookups"] = ordered_json::object();
+  for (const math::TableClampCount& c : summary.clamped_lookups) out["clamped_lookups"][c.table] = c.count;
   if (summary.search) out["search"] = search_json(*summary.search, summary.units);
   return out.dump(2) + "\n";
 }

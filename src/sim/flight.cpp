@@ -12,6 +12,7 @@
 
 #include "event_vehicle.hpp"
 #include "first_phase_setup.hpp"
+#include "openpost/dynamics/clamp_counts.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/events/crossing.hpp"
@@ -123,6 +124,8 @@ class Flight {
       if (observer_) observer_->row(values_, std::nullopt);
     }
     result_.final_values = values_;
+    if (setup_) take_clamp_counts();
+    result_.clamp_counts = std::move(clamp_counts_);
     return std::move(result_);
   }
 
@@ -377,6 +380,7 @@ class Flight {
     next.model.impulse_at_event_m_s = impulse.delta_v_m_s;
     next.model.impulse_propellant_at_event_N = impulse.propellant_N;
     active_phase_ = transition->to;
+    take_clamp_counts();
     setup_ = std::move(next);
     begin_phase_run();
     take_range_reference(index);
@@ -390,6 +394,8 @@ class Flight {
   // The stepper, scratch space and print clock of the phase that starts at t_, and every
   // variable at its start with its models.
   void begin_phase_run() {
+    atmosphere_clamps_at_start_.clear();
+    setup_->model.atmosphere->add_clamp_counts(atmosphere_clamps_at_start_);
     const std::size_t n = x_.size();
     emplace_stepper(stepper_, *setup_, n);
     dxdt_.assign(n, 0.0);
@@ -507,6 +513,20 @@ class Flight {
     return false;
   }
 
+  // The look-ups the phase in force clamped while it was flown (OUTSIDE = 'CLAMP', ATMOUT),
+  // into clamp_counts_: its tables are its own (a phase's models are copied when it starts), its
+  // atmosphere is shared with the settings' phase, so only what it counted since the phase began.
+  void take_clamp_counts() {
+    math::TableClampCounts phase;
+    dynamics::add_clamp_counts(setup_->model, phase);
+    for (const math::TableClampCount& c : phase) {
+      std::uint64_t before = 0;
+      for (const math::TableClampCount& b : atmosphere_clamps_at_start_)
+        if (b.table == c.table) before = b.count;
+      math::add_clamp_count(clamp_counts_, c.table, c.count - std::min(before, c.count));
+    }
+  }
+
   void keep_checkpoint(const std::vector<std::size_t>& indices);
 
   const FlightSettings* settings_;
@@ -527,6 +547,8 @@ class Flight {
   // zero its 224 bytes at every step.
   std::optional<Diagnostic> step_error_;
   std::vector<double> g_start_;  // each watch's criterion - target at the step's start
+  math::TableClampCounts clamp_counts_;                // of the phases flown before the one in force
+  math::TableClampCounts atmosphere_clamps_at_start_;  // the atmosphere's counts when that phase began
   dynamics::RangeOrigin range_origin_;  // where ranges are measured from (the initial state, RNGEVT)
   double t_ = 0.0;
   double phase_start_s_ = 0.0;

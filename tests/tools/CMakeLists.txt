@@ -94,6 +94,15 @@ openpost_cli_test(run_unused_steering_input 2 "SIM_STEERING_INPUT_UNUSED.*nothin
 openpost_cli_test(check_roving_event_phase 2
   "roving_event_laplace_zonal.deck:10:67: error: INTEG = 'LAPLACE' in the phase of event 2 .*\\[SIM_LAPLACE_NOT_COASTING\\]"
   check ${run_decks}/roving_event_laplace_zonal.deck)
+# A table asked outside its range under CLAMP: the run succeeds and says how often (stderr, and
+# "clamped_lookups" in summary.json).
+openpost_cli_test(run_clamped_table 0
+  "warning: table 'CD' was asked outside its range [0-9]+ time\\(s\\) and held its end value \\(OUTSIDE = 'CLAMP'\\)"
+  run ${run_decks}/clamped_table.deck -o ${run_dir}/clamped_table)
+openpost_output_file_test(run_clamped_table_summary ${run_dir}/clamped_table/summary.json
+  "\"clamped_lookups\": {\n    \"CD\": [1-9][0-9]*\n  }")
+set_tests_properties(app.run_clamped_table PROPERTIES FIXTURES_SETUP run_clamped_table)
+set_tests_properties(app.run_clamped_table_summary PROPERTIES FIXTURES_REQUIRED run_clamped_table)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 1.5 s: table 'CD': argument MACH"

@@ -197,5 +197,29 @@ $TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 0.05, F = 1.0, 1.0, OUTSIDE = 'ERROR
   EXPECT_NE(result.reason.find("CD"), std::string::npos) << result.reason;
 }
 
+// Under OUTSIDE = 'CLAMP' the flight counts what each table clamped (issue 18): a drag table of
+// Mach up to 0.05 asked at Mach 0.3 and more clamps at every evaluation of the derivative (one
+// C_D each), plus the few evaluations of the phase's start, its events and its end (at most 4 a
+// phase here: two phases, each started, the first ended by event 2, the flight's end). A table the
+// flight stays inside (CL, at alpha = 0) is not listed.
+TEST(FlightClamps, EachClampedTableIsCountedAcrossPhases) {
+  const FlightResult result = fly_text(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 5000.0,
+  VELR = 100.0, GAMMAR = -10.0, WGTSG = 1000.0, SREF = 1.0, AERO = 'LIFTDRAG', CDT = 'CD', CLT = 'CL',
+  DT = 0.5, FESN = 3,
+$END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 5.0, DT = 0.25 $END
+$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 10.0 $END
+$TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 0.05, F = 1.0, 1.0 $END
+$TABLE NAME = 'CL', ARGS = 'ALPHA', X = -10.0, 10.0, F = 0.0, 0.0 $END
+)");
+  ASSERT_EQ(result.end, FlightEnd::final_event) << result.reason;
+  ASSERT_EQ(result.clamp_counts.size(), 1u);
+  EXPECT_EQ(result.clamp_counts[0].table, "CD");
+  EXPECT_GE(result.clamp_counts[0].count, result.derivative_evaluations);
+  EXPECT_LE(result.clamp_counts[0].count, result.derivative_evaluations + 8);
+  EXPECT_EQ(result.steps, 10u + 20u);  // RK4: 10 steps of 0.5 s, 20 of 0.25 s
+}
+
 }  // namespace
 }  // namespace openpost::sim

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "openpost/math/clamp_counter.hpp"
 #include "openpost/core/units.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/output/columns.hpp"
@@ -58,6 +59,9 @@ struct RunSummary {
   UnitSystem units = UnitSystem::metric;
   std::vector<EventRecord> events;
   std::optional<SearchRecord> search;
+  // Look-ups held at a table's end (OUTSIDE = 'CLAMP') or an atmosphere's floor (ATMOUT =
+  // 'CLAMP'), by table or model name: "clamped_lookups": {"CD": 12}, {} when none.
+  math::TableClampCounts clamped_lookups;
 };
 
 // The JSON text of a summary, indented by two spaces.

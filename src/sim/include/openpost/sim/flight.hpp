@@ -17,6 +17,7 @@
 
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/variable_values.hpp"
+#include "openpost/math/clamp_counter.hpp"
 #include "openpost/sim/flight_settings.hpp"
 
 namespace openpost::sim {
@@ -46,6 +47,9 @@ struct FlightResult {
   std::size_t steps = 0;             // accepted integration steps, event iterations excluded
   std::size_t trial_steps = 0;       // steps taken while locating events
   std::size_t derivative_evaluations = 0;  // of the equations of motion by the integrators, all steps
+  // The look-ups each table (by NAME) and each atmosphere below its floor (by model name) clamped
+  // under OUTSIDE = 'CLAMP' or ATMOUT = 'CLAMP', in the order first met; none: nothing clamped.
+  math::TableClampCounts clamp_counts;
 };
 
 // Receives the trajectory's rows as they are flown: each print time (PRNC) and each event.
