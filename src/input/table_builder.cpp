@@ -116,7 +116,10 @@ std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& groups
       for (const auto& e : args->elements)
         if (e) {
           table.arguments.push_back(std::get<VariableId>(*e));
-          spec.argument_names.emplace_back(variable_info(table.arguments.back()).name);
+          const VariableInfo& argument = variable_info(table.arguments.back());
+          spec.argument_names.emplace_back(argument.name);
+          const Unit& unit = deck_unit(argument.dimension, units);
+          spec.argument_units.push_back(math::ArgumentUnit{.si_per_unit = unit.to_si, .symbol = std::string(unit.symbol)});
         }
     for (InputId axis : kAxes)
       if (g.values.has(axis)) spec.breakpoints.push_back(reals(g.values, axis));

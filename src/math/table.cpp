@@ -192,6 +192,7 @@ Table<N>::Table(const TableSpec& valid_spec)
   for (std::size_t axis = 0; axis < N; ++axis) {
     argument_names_[axis] = valid_spec.argument_names.empty() ? std::string(axis_letters[axis])
                                                               : valid_spec.argument_names[axis];
+    if (axis < valid_spec.argument_units.size()) argument_units_[axis] = valid_spec.argument_units[axis];
     breakpoints_[axis] = valid_spec.breakpoints[axis];
     strides_[axis] = stride;
     stride *= breakpoints_[axis].size();
@@ -290,11 +291,15 @@ template <std::size_t N>
 void Table<N>::throw_out_of_range(std::size_t axis, double x) const {
   const std::vector<double>& nodes = breakpoints_[axis];
   const std::string& argument = argument_names_[axis];
-  Diagnostic d = make_diagnostic(messages::table_argument_out_of_range, name_, argument, x, nodes.front(),
-                                 nodes.back());
+  // In the deck's unit of the argument: value_si / si_per_unit.
+  const ArgumentUnit& unit = argument_units_[axis];
+  const std::string symbol = unit.symbol.empty() ? std::string() : " " + unit.symbol;
+  const double low = nodes.front() / unit.si_per_unit, high = nodes.back() / unit.si_per_unit;
+  Diagnostic d = make_diagnostic(messages::table_argument_out_of_range, name_, argument, x / unit.si_per_unit, low,
+                                 high, symbol);
   d.loc = loc_;
   d.key_path = table_key_path(name_, axis_letters[axis]);
-  d.expected = fmt::format("{} in [{}, {}]", argument, nodes.front(), nodes.back());
+  d.expected = fmt::format("{} in [{}, {}]{}", argument, low, high, symbol);
   d.suggestion = "extend the breakpoints, or choose OUTSIDE = 'CLAMP' or 'EXTRAPOLATE'";
   throw DiagnosticError(std::move(d));
 }

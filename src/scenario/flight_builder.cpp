@@ -187,11 +187,11 @@ class FlightBuilder {
 std::optional<sim::FlightSettings> flight_settings(const input::Deck& deck, Diagnostics& out) {
   std::optional<sim::FlightSettings> settings = FlightBuilder(deck, out).build();
   if (!settings) return std::nullopt;
-  // Event 1 as the flight starts it: its steering and its mass.
-  Diagnostic why;
-  if (!sim::first_phase(*settings, &why)) {
-    if (!why.loc.line) why.loc = deck.phases.front().loc;
-    out.add(std::move(why));
+  // What stops event 1 whatever it meets (its mass); what its state meets (a table asked outside its
+  // range, say) stops the flight, a run-time failure.
+  if (std::optional<Diagnostic> problem = sim::check_start(*settings)) {
+    problem->loc = deck.phases.front().loc;
+    out.add(std::move(*problem));
     return std::nullopt;
   }
   return settings;

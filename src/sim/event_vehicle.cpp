@@ -45,7 +45,7 @@ double propellant_jettisoned(const MassEvent& mass, const EventSettings& event, 
 }  // namespace
 
 MassChange apply_event_mass(const MassEvent& mass, const EventSettings& event, const VariableValues& before,
-                            std::span<const EventOccurrence> history, std::vector<double>& x) {
+                            std::span<const EventOccurrence> history, UnitSystem units, std::vector<double>& x) {
   const double weight_before_N = x[dynamics::kMassIndex] * kStandardGravity_m_s2;
   double weight_after_N = weight_before_N;
   double propellant_gone_N = 0.0;
@@ -57,7 +57,9 @@ MassChange apply_event_mass(const MassEvent& mass, const EventSettings& event, c
   }
   if (!(weight_after_N >= 0.0))
     impossible(event, before[variable_id("TIME")],
-               fmt::format("it leaves a weight of {} N (before it: {} N)", weight_after_N, weight_before_N));
+               fmt::format("it leaves a weight of {} (before it: {})",
+                           messages::quantity_text(weight_after_N, Dimension::force, units),
+                           messages::quantity_text(weight_before_N, Dimension::force, units)));
   x[dynamics::kMassIndex] = weight_after_N / kStandardGravity_m_s2;
   double& consumed_N = x[dynamics::kPropellantConsumedIndex];
   if (mass.consumed_start_N) consumed_N = *mass.consumed_start_N;
@@ -66,12 +68,15 @@ MassChange apply_event_mass(const MassEvent& mass, const EventSettings& event, c
 }
 
 ImpulseChange apply_event_impulse(const EventSettings& event, const dynamics::FlightModel& model, double t,
-                                  std::vector<double>& x) {
+                                  UnitSystem units, std::vector<double>& x) {
   if (!event.impulse) return {};
   const dynamics::ImpulseSpec& spec = *event.impulse;
   const double weight_N = x[dynamics::kMassIndex] * kStandardGravity_m_s2;
   if (spec.propellant_N && !(*spec.propellant_N < weight_N))
-    impossible(event, t, fmt::format("the impulse burns WPDELV = {} N of a vehicle of {} N", *spec.propellant_N, weight_N));
+    impossible(event, t,
+               fmt::format("the impulse burns WPDELV = {} of a vehicle of {}",
+                           messages::quantity_text(*spec.propellant_N, Dimension::force, units),
+                           messages::quantity_text(weight_N, Dimension::force, units)));
   const dynamics::ImpulseResult result = dynamics::apply_impulse(model, t, x, spec);
   return ImpulseChange{.delta_v_m_s = result.delta_v_m_s, .propellant_N = result.propellant_N};
 }

@@ -17,10 +17,11 @@ struct MassChange {
 };
 
 // Changes x (mass and propellant consumed) for `mass` at event `event`, `before` every variable
-// just before it and `history` the events so far. Throws DiagnosticError for a jettison heavier
+// just before it and `history` the events so far (messages in `units`). Throws DiagnosticError for a jettison heavier
 // than the vehicle or a mass-fraction table outside (0, 1].
 [[nodiscard]] MassChange apply_event_mass(const MassEvent& mass, const EventSettings& event, const VariableValues& before,
-                                          std::span<const EventOccurrence> history, std::vector<double>& x);
+                                          std::span<const EventOccurrence> history, UnitSystem units,
+                                          std::vector<double>& x);
 
 // The impulse of `event`, applied to x at time t with the phase's `model`; {0, 0} when it has
 // none. Throws DiagnosticError when its propellant is not less than the vehicle's weight.
@@ -29,6 +30,6 @@ struct ImpulseChange {
   double propellant_N = 0.0;
 };
 [[nodiscard]] ImpulseChange apply_event_impulse(const EventSettings& event, const dynamics::FlightModel& model, double t,
-                                                std::vector<double>& x);
+                                                UnitSystem units, std::vector<double>& x);
 
 }  // namespace openpost::sim

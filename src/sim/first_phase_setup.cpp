@@ -9,13 +9,22 @@ namespace openpost::sim {
 
 using messages::number_text;
 
-std::variant<StartedPhase, Diagnostic> start_first_phase(const FlightSettings& flight) {
+std::optional<Diagnostic> check_start(const FlightSettings& flight) {
   if (flight.phases.empty() || flight.events.empty())
     return make_diagnostic(messages::initial_state, "the flight's settings have no phase or no event");
-  StartedPhase started{.setup = flight.phases.front(), .state = flight.initial_state};
-  if (started.state.size() != dynamics::state_size(started.setup.model.integrands.size(),
-                                                   started.setup.model.auxiliary.target_vehicle))
+  const dynamics::FlightModel& model = flight.phases.front().model;
+  const std::vector<double>& x = flight.initial_state;
+  if (x.size() != dynamics::state_size(model.integrands.size(), model.auxiliary.target_vehicle))
     return make_diagnostic(messages::initial_state, "the initial state's size does not fit the first phase's models");
+  if (!(x[dynamics::kMassIndex] > 0.0) && (model.aerodynamics.form != vehicle::AeroForm::none || model.propulsion.thrusting()))
+    return make_diagnostic(messages::initial_state,
+                           "the vehicle has aerodynamics or engines but no mass: give WGTSG (its weight) in event 1");
+  return std::nullopt;
+}
+
+std::variant<StartedPhase, Diagnostic> start_first_phase(const FlightSettings& flight) {
+  if (std::optional<Diagnostic> problem = check_start(flight)) return std::move(*problem);
+  StartedPhase started{.setup = flight.phases.front(), .state = flight.initial_state};
   dynamics::FlightModel& model = started.setup.model;
   model.phase_start_time_s = 0.0;
   model.auxiliary.range.initial_position_E_m = dynamics::position_I(started.state);  // E and I coincide at t = 0
@@ -28,10 +37,6 @@ std::variant<StartedPhase, Diagnostic> start_first_phase(const FlightSettings& f
   } catch (const DiagnosticError& e) {
     return make_diagnostic(messages::phase_not_built, number_text(event), 0.0, e.diagnostic().message);
   }
-  if (!(started.state[dynamics::kMassIndex] > 0.0) &&
-      (model.aerodynamics.form != vehicle::AeroForm::none || model.propulsion.thrusting()))
-    return make_diagnostic(messages::initial_state,
-                           "the vehicle has aerodynamics or engines but no mass: give WGTSG (its weight) in event 1");
   return started;
 }
 

@@ -369,14 +369,14 @@ class Flight {
     next.model.phase_start_time_s = t_;
     next.model.auxiliary.range = range_origin_;
     next.model.C_LI = launch_frame(settings_->launch_frame, next.model.spheroid, range_origin_.initial_position_E_m);
-    const MassChange mass = apply_event_mass(transition->mass, event, values_, result_.events, x_);
+    const MassChange mass = apply_event_mass(transition->mass, event, values_, result_.events, settings_->units, x_);
     next.model.jettisoned_at_event_N = mass.jettisoned_N;
     // The steering carries the attitude at the event (the values of the phase it ends).
     if (const std::optional<Diagnostic> problem =
             start_steering(next.steering_start, next.model, event.spec.number, &values_, t_, x_))
       return fail(make_diagnostic(messages::phase_not_built, number_text(event.spec.number), t_, problem->message));
     // The impulse is along the new phase's thrust direction.
-    const ImpulseChange impulse = apply_event_impulse(event, next.model, t_, x_);
+    const ImpulseChange impulse = apply_event_impulse(event, next.model, t_, settings_->units, x_);
     next.model.impulse_at_event_m_s = impulse.delta_v_m_s;
     next.model.impulse_propellant_at_event_N = impulse.propellant_N;
     active_phase_ = transition->to;
@@ -500,8 +500,11 @@ class Flight {
     if (observer_) observer_->row(values_, std::nullopt);
     result_.end = FlightEnd::aborted;
     result_.abort = limit.kind;
+    const Dimension dimension = variable_info(limit.variable).dimension;
     result_.reason = fmt::format("{} = {} reached ({} = {}) at t = {} s in the phase of event {}", limit.input,
-                                 limit.limit, variable_info(limit.variable).name, values_[limit.variable], t_,
+                                 messages::quantity_text(limit.limit, dimension, settings_->units),
+                                 variable_info(limit.variable).name,
+                                 messages::quantity_text(values_[limit.variable], dimension, settings_->units), t_,
                                  number_text(setup_->event_number));
     return false;
   }

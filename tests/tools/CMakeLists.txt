@@ -103,8 +103,11 @@ openpost_output_file_test(run_clamped_table_summary ${run_dir}/clamped_table/sum
   "\"clamped_lookups\": {\n    \"CD\": [1-9][0-9]*\n  }")
 set_tests_properties(app.run_clamped_table PROPERTIES FIXTURES_SETUP run_clamped_table)
 set_tests_properties(app.run_clamped_table_summary PROPERTIES FIXTURES_REQUIRED run_clamped_table)
-openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 reached \\(ALTITO = "
+openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
+# A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).
+openpost_cli_test(run_abort_english 4 "trajectory aborted: ALTMIN = 300 ft reached \\(ALTITO = [0-9.]+ ft\\)"
+  run ${run_decks}/abort_altmin_english.deck -o ${run_dir}/abort_english)
 openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 1.5 s: table 'CD': argument MACH"
   run ${run_decks}/failure_table_range.deck -o ${run_dir}/failure)
 # An atmosphere asked below its floor under ATMOUT = 'ERROR' stops the flight as a table under

@@ -197,6 +197,21 @@ $TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 0.05, F = 1.0, 1.0, OUTSIDE = 'ERROR
   EXPECT_NE(result.reason.find("CD"), std::string::npos) << result.reason;
 }
 
+// A table's range is reported in the deck's units of its argument (issue 18: it was in radians):
+// an angle of attack of 20 deg against breakpoints from 0 to 10 deg.
+TEST(FlightFailure, ATableOutOfRangeSpeaksTheDecksUnits) {
+  const FlightResult result = fly_text(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,
+  VELR = 50.0, WGTSG = 1000.0, SREF = 1.0, AERO = 'LIFTDRAG', CDT = 'CD', ALPHA = 20.0, DT = 0.5, FESN = 2,
+$END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 10.0 $END
+$TABLE NAME = 'CD', ARGS = 'ALPHA', X = 0.0, 10.0, F = 1.0, 1.0, OUTSIDE = 'ERROR' $END
+)");
+  ASSERT_EQ(result.end, FlightEnd::failed);
+  EXPECT_NE(result.reason.find("argument ALPHA = 20 deg is outside the table's range [0, 10] deg"), std::string::npos)
+      << result.reason;
+}
+
 // Under OUTSIDE = 'CLAMP' the flight counts what each table clamped (issue 18): a drag table of
 // Mach up to 0.05 asked at Mach 0.3 and more clamps at every evaluation of the derivative (one
 // C_D each), plus the few evaluations of the phase's start, its events and its end (at most 4 a

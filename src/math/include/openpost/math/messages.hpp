@@ -62,10 +62,11 @@ inline constexpr MessageSpec table_multiplier_not_finite{
     "TABLE_MULTIPLIER_NOT_FINITE", Severity::error,
     "table '{0}': multiplier MULT = {1} is not a finite number"};
 
-// {0} table, {1} argument name, {2} value, {3} first breakpoint, {4} last breakpoint
+// {0} table, {1} argument name, {2} value, {3} first breakpoint, {4} last breakpoint (in the
+// argument's deck unit), {5} " " and that unit's symbol, or nothing
 inline constexpr MessageSpec table_argument_out_of_range{
     "TABLE_ARGUMENT_OUT_OF_RANGE", Severity::error,
-    "table '{0}': argument {1} = {2} is outside the table's range [{3}, {4}]"};
+    "table '{0}': argument {1} = {2}{5} is outside the table's range [{3}, {4}]{5}"};
 
 inline constexpr std::array all_messages{
     table_name_missing,          table_dimension_unsupported, table_dimension_mismatch,

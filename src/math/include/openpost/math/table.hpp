@@ -92,6 +92,7 @@ class Table {
 
   std::string name_;
   std::array<std::string, N> argument_names_;
+  std::array<ArgumentUnit, N> argument_units_;
   std::array<std::vector<double>, N> breakpoints_;
   std::vector<double> values_;
   std::array<std::size_t, N> strides_{};  // values_ index step per argument: 1, nx, nx*ny

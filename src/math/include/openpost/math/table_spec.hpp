@@ -40,6 +40,13 @@ struct TableMultiplier {
   std::string variable;  // empty: the constant alone
 };
 
+// How an argument's values are shown in messages: value_si / si_per_unit, then the symbol (the
+// deck's unit of the argument variable, so that an ENGLISH deck reads feet and every deck degrees).
+struct ArgumentUnit {
+  double si_per_unit = 1.0;
+  std::string symbol;  // empty: SI, shown without a unit
+};
+
 struct TableSpec {
   std::string name;                              // NAME, used in every message about the table
   std::vector<std::string> argument_names;       // ARGS, informational; empty means "X", "Y", "Z"
@@ -49,6 +56,7 @@ struct TableSpec {
   OutOfRange outside = OutOfRange::clamp;  // the deck's default
   TableMultiplier multiplier;
   SourceLoc loc;  // where the table was defined, copied into its diagnostics
+  std::vector<ArgumentUnit> argument_units;  // one per argument, for messages; empty: SI
 };
 
 }  // namespace openpost::math

@@ -20,6 +20,11 @@ struct FirstPhase {
   std::vector<double> state;  // at t = 0 (dynamics/state_layout.hpp)
 };
 
+// What makes `flight` unable to start whatever it meets (SIM_INITIAL_STATE: no phase or event, an
+// initial state that does not fit the first phase, a vehicle with aerodynamics or engines and no
+// mass), or nothing.
+[[nodiscard]] std::optional<Diagnostic> check_start(const FlightSettings& flight);
+
 // Nothing, with the reason in `failure` (if not null), when the phase cannot be started.
 [[nodiscard]] std::optional<FirstPhase> first_phase(const FlightSettings& flight, Diagnostic* failure = nullptr);
 
