@@ -136,14 +136,28 @@ std::string variables_markdown() {
   out += kGenerated;
   out += "Every named output variable: what event criteria (`CRITR`), print lists (`PRNT`), table arguments\n"
          "(`ARGS`), multipliers (`MULT`) and the search (`OPTVAR`, `DEPVR`) may name. Names are POST's Fortran\n"
-         "symbols where the manual gives them. `openpost vars [WORD]` prints the same list.\n";
+         "symbols where the manual gives them. `openpost vars [WORD]` prints the same list.\n\n"
+         "*Known* says when the equations of motion know the variable, which says what may read it\n"
+         "([simulation.md](simulation.md) section 1): `state` from the state, before the attitude (a steering law\n"
+         "may take it); `forces` with or after the attitude (a table may take the angles, not a force it gives);\n"
+         "`late` after the forces and the target vehicle (no model of the derivative may take it, a user\n"
+         "integral `INTGV` may).\n";
+  const auto known = [](ComputedAt at) {
+    switch (at) {
+      case ComputedAt::state: return "state";
+      case ComputedAt::forces: return "forces";
+      case ComputedAt::late: return "late";
+    }
+    return "";
+  };
   std::string_view category;
   for (const VariableInfo& v : all_variables()) {
     if (v.category != category) {
       category = v.category;
-      out += fmt::format("\n## {}\n\n| name | unit (METRIC \\| ENGLISH) | meaning |\n|---|---|---|\n", category);
+      out += fmt::format("\n## {}\n\n| name | unit (METRIC \\| ENGLISH) | known | meaning |\n|---|---|---|---|\n",
+                         category);
     }
-    out += fmt::format("| `{}` | {} | {} |\n", v.name, units_of(v.dimension), escape(v.meaning));
+    out += fmt::format("| `{}` | {} | {} | {} |\n", v.name, units_of(v.dimension), known(v.computed_at), escape(v.meaning));
   }
   out += "\n## Other spellings\n\n| name | is |\n|---|---|\n";
   for (const auto& a : catalog::kVariableAliases) out += fmt::format("| `{}` | `{}` |\n", a.alias, a.name);

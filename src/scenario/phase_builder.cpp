@@ -113,9 +113,7 @@ std::vector<VariableId> model_reads(const dynamics::FlightModel& model, std::spa
 // The outputs computed from the attitude, the forces (the velocity margin) or the target vehicle,
 // which the derivative knows only at its end: the user integrands may read them (the derivative
 // computes them just before), its models may not. The target's own state and the relative state are written there too.
-bool computed_late(VariableId v, const dynamics::AuxiliaryGroups& g) {
-  return g.tracking || g.sun || g.target || g.velocity_margin || variable_info(v).category == "target";
-}
+bool computed_late(VariableId v) { return variable_info(v).computed_at == ComputedAt::late; }
 
 // Which auxiliary outputs the derivative computes itself (FlightModel): the unsteered attitude
 // angles when it or a model reads them (aeroheating and trim the aerodynamic angles, rate options
@@ -149,7 +147,7 @@ bool set_derivative_needs(const input::Deck& deck, dynamics::FlightModel& model,
   for (VariableId v : models) {
     const dynamics::AuxiliaryGroups g = dynamics::auxiliary_groups_of(model, v);
     if (g.attitude_rates) refuse(v, "a table, the wind or a steering equation", kFlownItself);
-    else if (computed_late(v, g))
+    else if (computed_late(v))
       refuse(v, "a table, the wind or a steering equation",
              "it is computed after the attitude, the forces and the target vehicle; a user integral (INTGV) may take it");
     else model.derivative_auxiliary |= g;
@@ -157,7 +155,7 @@ bool set_derivative_needs(const input::Deck& deck, dynamics::FlightModel& model,
   for (VariableId v : model.integrands) {
     const dynamics::AuxiliaryGroups g = dynamics::auxiliary_groups_of(model, v);
     if (g.attitude_rates) refuse(v, "a user integral (INTGV)", kFlownItself);
-    else if (computed_late(v, g)) model.derivative_late_auxiliary |= g;
+    else if (computed_late(v)) model.derivative_late_auxiliary |= g;
     else model.derivative_auxiliary |= g;
   }
   return ok;

@@ -88,12 +88,7 @@ std::array<std::size_t, 3> set_channels(AngleSet set) {
 
 // Variables computed before the attitude in the equations of motion, or auxiliary outputs of the
 // state (docs/simulation.md section 1): what a steering law may take.
-bool computed_before_attitude(VariableId v) {
-  const VariableInfo& info = variable_info(v);
-  for (std::string_view category : {"time", "position", "velocity", "air data", "orbit", "range", "integrals"})
-    if (info.category == category) return true;
-  return v == variable_id("MASS") || v == variable_id("WEIGHT") || v == variable_id("WPROP");
-}
+bool computed_before_attitude(VariableId v) { return variable_info(v).computed_at == ComputedAt::state; }
 
 // The SI value of one deck unit of `v`'s dimension (the coefficients' argument unit).
 double deck_unit_si(const input::Deck& deck, VariableId v) {
