@@ -63,4 +63,24 @@ inline dynamics::FlightModel coasting_model(const planet::PlanetConstants& plane
   return model;
 }
 
+// A table of one argument holding `value` over [0, 10] of it: a constant coefficient.
+inline math::TableSpec constant_table(std::string name, std::string argument, double value) {
+  math::TableSpec table;
+  table.name = std::move(name);
+  table.argument_names = {std::move(argument)};
+  table.breakpoints = {{0.0, 10.0}};
+  table.values = {value, value};
+  return table;
+}
+
+// Drag alone (AERO = 'LIFTDRAG' with a drag table only), from the vehicle domain's settings.
+inline vehicle::AerodynamicsModel drag_only(const math::TableSpec& drag, double reference_area_m2) {
+  Diagnostics problems;
+  vehicle::AerodynamicsSettings aero;
+  aero.form = vehicle::AeroForm::lift_drag;
+  aero.reference_area_m2 = reference_area_m2;
+  aero.drag_or_axial.push_back(drag);
+  return built(vehicle::make_aerodynamics(aero, problems), problems);
+}
+
 }  // namespace openpost::test

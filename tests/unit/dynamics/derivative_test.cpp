@@ -54,17 +54,7 @@ TEST(Derivative, ADragOnlySphereFallsByGravityAndDrag) {
   atmosphere::ExponentialSettings air;  // rho0 = 1.225 kg/m^3, H = 7200 m from h0 = 0
   air.temperature_K = 288.15;
   FlightModel model = test::coasting_model(round_still_planet(), planet::PointMassGravitySettings{}, air);
-  Diagnostics problems;
-  vehicle::AerodynamicsSettings aero;
-  aero.form = vehicle::AeroForm::lift_drag;
-  aero.reference_area_m2 = 0.5;
-  math::TableSpec cd;
-  cd.name = "CD";
-  cd.argument_names = {"MACH"};
-  cd.breakpoints = {{0.0, 10.0}};
-  cd.values = {0.47, 0.47};
-  aero.drag_or_axial.push_back(cd);
-  model.aerodynamics = test::built(vehicle::make_aerodynamics(aero, problems), problems);
+  model.aerodynamics = test::drag_only(test::constant_table("CD", "MACH", 0.47), 0.5);
 
   const double altitude_m = 10000.0, mass_kg = 50.0;
   const Vec3 r_I(kRadius + altitude_m, 0.0, 0.0);

@@ -64,17 +64,7 @@ sim::FlightSettings case6_by_hand() {
   const planet::PlanetConstants wgs84 = *planet::planet_preset("WGS84");
   dynamics::FlightModel model =
       test::coasting_model(wgs84, planet::ZonalGravitySettings{.max_degree = 2}, atmosphere::Us1976Settings{});
-  Diagnostics problems;
-  vehicle::AerodynamicsSettings aero;
-  aero.form = vehicle::AeroForm::lift_drag;
-  aero.reference_area_m2 = 0.018241465452480003;
-  math::TableSpec cd;
-  cd.name = "CD_SPHERE";
-  cd.argument_names = {"MACH"};
-  cd.breakpoints = {{0.0, 10.0}};
-  cd.values = {0.1, 0.1};
-  aero.drag_or_axial.push_back(cd);
-  model.aerodynamics = test::built(vehicle::make_aerodynamics(aero, problems), problems);
+  model.aerodynamics = test::drag_only(test::constant_table("CD_SPHERE", "MACH", 0.1), 0.018241465452480003);
 
   sim::PhaseSettings phase{.event_number = 1.0,
                            .model = std::move(model),
@@ -146,11 +136,7 @@ TEST(FlightSettings, TheSameSettingsBuiltInCppFlyAsTheDeckDoes) {
 TEST(FlightSettings, ChangedInCppTheyFlyAsTheChangedDeck) {
   sim::FlightSettings flight = settings_of(read(kCase6));
   Diagnostics problems;
-  math::TableSpec cd;
-  cd.name = "CD_SPHERE";
-  cd.argument_names = {"MACH"};
-  cd.breakpoints = {{0.0, 10.0}};
-  cd.values = {0.2, 0.2};
+  const math::TableSpec cd = test::constant_table("CD_SPHERE", "MACH", 0.2);
   for (sim::PhaseSettings& phase : flight.phases)
     phase.model.aerodynamics.drag_or_axial =
         test::built(vehicle::make_coefficient_sum("CDT", std::span<const math::TableSpec>(&cd, 1), problems), problems);
