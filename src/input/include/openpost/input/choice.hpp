@@ -24,17 +24,22 @@ struct Choice {
   std::string_view name;  // as the catalog spells it (upper case)
   Enum value;
 };
+template <class Enum>
+Choice(std::string_view, Enum) -> Choice<Enum>;  // clang before 17 deduces no aggregate
 
 template <class Enum, std::size_t N>
 consteval bool maps_every_choice(std::string_view input, const std::array<Choice<Enum>, N>& names) {
-  const InputSpec& spec = catalog::kInputs[static_cast<std::size_t>(input_id(input))];
-  if (spec.choices.size() != N) return false;
-  for (std::string_view c : spec.choices) {
-    bool mapped = false;
-    for (const Choice<Enum>& n : names) mapped = mapped || n.name == c;
-    if (!mapped) return false;
+  for (const InputSpec& spec : catalog::kInputs) {
+    if (spec.name != input) continue;
+    if (spec.choices.size() != N) return false;
+    for (std::string_view c : spec.choices) {
+      bool mapped = false;
+      for (const Choice<Enum>& n : names) mapped = mapped || n.name == c;
+      if (!mapped) return false;
+    }
+    return true;
   }
-  return true;
+  return false;  // no input of that name
 }
 
 // The value of element `element` of choice input `id` in force, or of the catalog's default. The
