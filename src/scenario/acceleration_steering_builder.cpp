@@ -6,6 +6,7 @@
 #include <string>
 
 #include "openpost/input/schema.hpp"
+#include "input_loc.hpp"
 #include "openpost/sim/messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
 
@@ -49,13 +50,15 @@ class Builder {
     }
     const std::size_t controls = leading(input::input_id("GACTL")), equations = leading(input::input_id("GAVAR"));
     if (controls == 0 || controls != equations) {
-      report(make_diagnostic(messages::steering_not_square, event(), controls, equations));
+      report(make_diagnostic(messages::steering_not_square, event(), controls, equations),
+             controls == 0 ? input::input_id("GASTR") : input::input_id("GACTL"));
       return false;
     }
     if (!channels) {
       report(make_diagnostic(messages::steering_input_unused, "GASTR", event(),
                              "generalized acceleration steering solves for steering angles, and STEER = 'RATES' "
-                             "steers by body rates"));
+                             "steers by body rates"),
+             input::input_id("GASTR"));
       return false;
     }
     guidance::AccelerationSteering steering;
@@ -72,15 +75,16 @@ class Builder {
  private:
   [[nodiscard]] std::string event() const { return number_text(phase_.event_number); }
 
-  void report(Diagnostic d) {
-    d.loc = phase_.loc;
+  // At the input `at` names, else at the phase's group.
+  void report(Diagnostic d, std::optional<InputId> at = std::nullopt) {
+    d.loc = input_loc(inputs_, at, phase_.loc);
     out_.add(std::move(d));
     ok_ = false;
   }
 
   void unused_if_set(InputId id, std::string_view why) {
     if (phase_.own_inputs.find(id))
-      report(make_diagnostic(messages::steering_input_unused, input::input_spec(id).name, event(), why));
+      report(make_diagnostic(messages::steering_input_unused, input::input_spec(id).name, event(), why), id);
   }
 
   // How many elements from 1 on are given (GACTL(1), GACTL(2), ...).
@@ -98,7 +102,8 @@ class Builder {
                                 .upper = std::numeric_limits<double>::infinity()};
     const auto invalid = [&](std::string_view why) {
       report(make_diagnostic(messages::steering_control_invalid, fmt::format("GACTL({})", j + 1),
-                             variable_info(v).name, event(), why));
+                             variable_info(v).name, event(), why),
+             input::input_id("GACTL"));
     };
     const auto* channel = std::find(channels.begin(), channels.end(), v);
     if (v == kThrottle) {
@@ -118,8 +123,9 @@ class Builder {
     if (const std::optional<double> lower = inputs_.real(input::input_id("GAMIN"), j + 1)) c.lower = *lower;
     if (const std::optional<double> upper = inputs_.real(input::input_id("GAMAX"), j + 1)) c.upper = *upper;
     if (!(c.lower < c.upper))
-      invalid(fmt::format("its bounds GAMIN({0}) and GAMAX({0}) leave no room (lower {1}, upper {2}, SI)", j + 1,
-                          c.lower, c.upper));
+      invalid(fmt::format("its bounds GAMIN({0}) and GAMAX({0}) leave no room (lower {1}, upper {2})", j + 1,
+                          messages::quantity_text(c.lower, variable_info(v).dimension, deck_.units),
+                          messages::quantity_text(c.upper, variable_info(v).dimension, deck_.units)));
     return c;
   }
 
@@ -127,12 +133,14 @@ class Builder {
     const VariableId v = *inputs_.variable(input::input_id("GAVAR"), j + 1);
     if (!computed_from_forces(v))
       report(make_diagnostic(messages::steering_equation_invalid, fmt::format("GAVAR({})", j + 1),
-                             variable_info(v).name, event()));
+                             variable_info(v).name, event()),
+             input::input_id("GAVAR"));
     const std::optional<double> target = inputs_.real(input::input_id("GAVAL"), j + 1);
     if (!target)
       report(make_diagnostic(messages::steering_input_missing, fmt::format("equation {}", j + 1), event(),
                              "generalized acceleration steering (GASTR)",
-                             fmt::format("GAVAL({0}), the value GAVAR({0}) is held at", j + 1)));
+                             fmt::format("GAVAL({0}), the value GAVAR({0}) is held at", j + 1)),
+             input::input_id("GAVAR"));
     const double tolerance = inputs_.real(input::input_id("GATOL"), j + 1)
                                  .value_or(to_si(kDefaultToleranceDeckUnits, variable_info(v).dimension, deck_.units));
     return {.variable = v, .target = target.value_or(0.0), .tolerance = tolerance};

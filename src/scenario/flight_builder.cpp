@@ -43,10 +43,13 @@ std::string without_phase(std::string message, double event_number) {
 class ProblemSet {
  public:
   explicit ProblemSet(Diagnostics& out) : out_(out) {}
-  void add(const Diagnostic& d, double event_number) {
+  // `fallback`: where a problem that has no place of its own is reported (a model's, such as a
+  // table that cannot be built): the phase's $GENDAT.
+  void add(Diagnostic d, double event_number, const SourceLoc& fallback) {
+    if (!d.loc.line) d.loc = fallback;
     std::string key = fmt::format("{}|{}:{}:{}|{}", d.id, d.loc.file, d.loc.line, d.loc.column,
                                   without_phase(d.message, event_number));
-    if (seen_.insert(std::move(key)).second) out_.add(d);
+    if (seen_.insert(std::move(key)).second) out_.add(std::move(d));
   }
 
  private:
@@ -114,7 +117,7 @@ class FlightBuilder {
     } catch (const DiagnosticError& e) {
       problems.add(e.diagnostic());
     }
-    for (const Diagnostic& d : problems.items()) problems_.add(d, group.event_number);
+    for (const Diagnostic& d : problems.items()) problems_.add(d, group.event_number, group.loc);
     nodes_.push_back(PhaseNode{.event = event, .inputs = in_force});
     phases_.push_back(std::move(settings));
     return nodes_.size() - 1;
@@ -133,7 +136,7 @@ class FlightBuilder {
     const std::size_t to = phase_for(event, next);
     Diagnostics problems;
     sim::MassEvent mass = mass_event(deck_, deck_.phases[event], next, nodes_[from].inputs, problems);
-    for (const Diagnostic& d : problems.items()) problems_.add(d, deck_.phases[event].event_number);
+    for (const Diagnostic& d : problems.items()) problems_.add(d, deck_.phases[event].event_number, deck_.phases[event].loc);
     flight_.set_transition(sim::PhaseTransition{.from = from, .event = event, .to = to, .mass = std::move(mass)});
   }
 

@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "openpost/atmosphere/factory.hpp"
+#include "input_loc.hpp"
 #include "choices.hpp"
 #include "openpost/auxiliary/tracking.hpp"
 #include "openpost/input/auxiliary_settings.hpp"
@@ -195,8 +196,7 @@ bool check_laplace(const dynamics::FlightModel& model, const input::Phase& phase
   else if (model.hold_down != dynamics::HoldDown::none) extra = "a launch hold-down (HOLDDN)";
   if (extra.empty()) return true;
   Diagnostic d = make_diagnostic(messages::laplace_not_coasting, number_text(phase.event_number), extra);
-  const input::InputValue* integ = phase.inputs.find(input_id("INTEG"));
-  d.loc = integ ? integ->loc : phase.loc;
+  d.loc = input_loc(phase.inputs, input_id("INTEG"), phase.loc);
   out.add(std::move(d));
   return false;
 }

@@ -11,6 +11,7 @@
 #include <variant>
 
 #include "openpost/dynamics/equations_of_motion.hpp"
+#include "input_loc.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/guidance/rate_kinematics.hpp"
 #include "openpost/input/schema.hpp"
@@ -134,8 +135,7 @@ class SteeringBuilder {
 
   // At the input `at` names (its own line:column), else at the phase's group.
   void report(Diagnostic d, std::optional<InputId> at = std::nullopt) {
-    const input::InputValue* value = at ? inputs_.find(*at) : nullptr;
-    d.loc = value ? value->loc : phase_.loc;
+    d.loc = input_loc(inputs_, at, phase_.loc);
     out_.add(std::move(d));
     ok_ = false;
   }

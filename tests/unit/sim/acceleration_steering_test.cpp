@@ -140,6 +140,7 @@ TEST(AccelerationSteeringErrors, AnAngleBoundThatStopsTheHoldEndsTheFlightWithTh
 TEST(AccelerationSteeringErrors, ControlsAndEquationsMustPair) {
   const Diagnostic problem = refused(glider("GACTL(2) = 'BNKANG',"));
   EXPECT_EQ(problem.severity, Severity::error);
+  EXPECT_EQ(problem.loc.line, 5u);  // at GACTL, where the group set it (line 5 of the deck)
   EXPECT_NE(problem.message.find("generalized acceleration steering (GASTR) in the phase of event 1 has 2 controls "
                                "(GACTL) and 1 equations (GAVAR)"),
             std::string::npos)
