@@ -115,6 +115,11 @@ openpost_cli_test(run_failure 4 "trajectory aborted: the trajectory stopped in t
 openpost_cli_test(run_atmosphere_floor_error 4
   "trajectory aborted: the trajectory stopped in the phase of event 1 at t = 14 s: atmosphere 'US1976': altitude ALTITO = -500[0-9.]* m is outside the model's range \\[-5000, inf\\] m \\(ATMOUT = 'ERROR'\\)"
   run ${run_decks}/atmosphere_floor_error.deck -o ${run_dir}/atmosphere_floor_error)
+# Under ATMOUT = 'CLAMP' (the default) the run succeeds and warns how often the floor held (issue 18:
+# a sphere flown far below -5 km once exited 0 in silence, extrapolated to 999 degR).
+openpost_cli_test(run_atmosphere_floor_clamp 0
+  "warning: atmosphere 'US1976' was asked outside its range [0-9]+ time\\(s\\) and held its end value \\(ATMOUT = 'CLAMP'\\)"
+  run ${run_decks}/atmosphere_floor_clamp.deck -o ${run_dir}/atmosphere_floor_clamp)
 openpost_cli_test(vars_all 0 "ALTITO +m \\| ft +position +altitude above the oblate surface" vars)
 openpost_cli_test(vars_word 0 "^NAME[^\n]*\nDYNP [^\n]*dynamic pressure[^\n]*\n$" vars DYNP)
 openpost_cli_test(vars_no_match 1 "no variable matches 'ALTTIO'; did you mean 'ALTITO'" vars ALTTIO)
