@@ -29,6 +29,9 @@ namespace detail {
 
 using integrators::DerivativeStatus;
 
+// The most event occurrences one instant may see (a cascade of events met at once).
+constexpr std::size_t kMaxEventsAtOneInstant = 10'000;
+
 // Two times closer than this are the same instant (print times against event times).
 constexpr double kSameTime_s = 1e-9;
 
@@ -145,7 +148,7 @@ class Flight {
     record_event(0);
     std::vector<std::size_t> started;
     for (const events::Monitored& m : schedule_->monitored()) started.push_back(m.index);
-    return occur_met_at_start(std::move(started));
+    return occur(met_at_start(started));
   }
 
   // One step of the phase, shortened to land on the next print time, with the events and aborts
@@ -325,27 +328,37 @@ class Flight {
   }
 
   // Applies the occurrences of the schedule's events `indices` at t_, in number order; each
-  // starts its phase. Then the events that started being watched and are met already occur too.
+  // starts its phase. Then the events that started being watched and are met already occur too,
+  // round after round: a loop, not a recursion, as a cascade can be long (a repeating event with
+  // REPINC = 0). At most kMaxEventsAtOneInstant occurrences at one instant (SIM_TOO_MANY_EVENTS_AT_ONCE).
   bool occur(std::vector<std::size_t> indices) {
-    // Every variable at the event, in the phase it ends: what the next phase carries.
-    dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
-    if (options_.checkpoints) keep_checkpoint(indices);
-    std::vector<std::size_t> started;
-    for (std::size_t index : schedule_->order_simultaneous(indices)) {
-      if (!schedule_->is_monitored(index)) continue;
-      const events::OccurrenceEffects effects = schedule_->occur(index);
-      if (!start_phase(index)) return false;
-      if (schedule_->finished()) {
-        result_.end = FlightEnd::final_event;
-        result_.reason = fmt::format("final event {} at t = {} s", number_text(schedule_->spec(index).number), t_);
-        return false;
+    std::size_t occurred = 0;
+    while (!indices.empty()) {
+      // Every variable at the event, in the phase it ends: what the next phase carries.
+      dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
+      if (options_.checkpoints) keep_checkpoint(indices);
+      std::vector<std::size_t> started;
+      for (std::size_t index : schedule_->order_simultaneous(indices)) {
+        if (!schedule_->is_monitored(index)) continue;
+        if (++occurred > kMaxEventsAtOneInstant)
+          return fail(make_diagnostic(messages::too_many_events_at_once, kMaxEventsAtOneInstant, t_,
+                                      number_text(setup_->event_number)));
+        const events::OccurrenceEffects effects = schedule_->occur(index);
+        if (!start_phase(index)) return false;
+        if (schedule_->finished()) {
+          result_.end = FlightEnd::final_event;
+          result_.reason = fmt::format("final event {} at t = {} s", number_text(schedule_->spec(index).number), t_);
+          return false;
+        }
+        started.insert(started.end(), effects.started.begin(), effects.started.end());
       }
-      started.insert(started.end(), effects.started.begin(), effects.started.end());
+      indices = met_at_start(started);
     }
-    return occur_met_at_start(std::move(started));
+    return true;
   }
 
-  bool occur_met_at_start(std::vector<std::size_t> started) {
+  // Of the events that started being watched, those already met (within CRTOL) with no direction.
+  [[nodiscard]] std::vector<std::size_t> met_at_start(const std::vector<std::size_t>& started) const {
     std::vector<std::size_t> met;
     for (std::size_t index : started) {
       if (!schedule_->is_monitored(index)) continue;
@@ -354,7 +367,7 @@ class Flight {
             events::met_at_start(values_[m.criterion] - m.target, m.tolerance))
           met.push_back(index);
     }
-    return met.empty() ? true : occur(std::move(met));
+    return met;
   }
 
   // The phase event `index` starts over the phase in force (the settings' transition), after what

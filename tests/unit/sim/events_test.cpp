@@ -197,6 +197,30 @@ $TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 0.05, F = 1.0, 1.0, OUTSIDE = 'ERROR
   EXPECT_NE(result.reason.find("CD"), std::string::npos) << result.reason;
 }
 
+// Issue 24: a repeating event with REPINC = 0 occurs REPNUM times at one instant; 20 000 of them
+// once recursed until the stack overflowed. The cascade is a loop now, capped at 10 000
+// (10 001 here)
+// occurrences at one instant with a clear error; 50 of them simply occur.
+TEST(FlightFailure, ACascadeOfEventsAtOneInstantIsCappedNotACrash) {
+  const auto deck = [](int repetitions) {
+    return fmt::format(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'NONE', GDLAT = 0, LONG = 0, ALTITO = 1000.0,
+  VELR = 0.0, DT = 0.5, FESN = 3,
+$END
+$GENDAT EVENT = 2, EVTYPE = 'REPEATING', CRITR = 'TIME', VALUE = 1.0, REPINC = 0.0, REPNUM = {} $END
+$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 5.0 $END
+)",
+                       repetitions);
+  };
+  const FlightResult capped = fly_text(deck(10001));
+  ASSERT_EQ(capped.end, FlightEnd::failed);
+  ASSERT_TRUE(capped.failure.has_value());
+  EXPECT_EQ(capped.failure->id, "SIM_TOO_MANY_EVENTS_AT_ONCE");
+  const FlightResult fifty = fly_text(deck(50));
+  ASSERT_EQ(fifty.end, FlightEnd::final_event) << fifty.reason;
+  EXPECT_EQ(fifty.events.size(), 52u);  // event 1, 50 occurrences of event 2 at t = 1 s, event 3
+}
+
 // A table's range is reported in the deck's units of its argument (issue 18: it was in radians):
 // an angle of attack of 20 deg against breakpoints from 0 to 10 deg.
 TEST(FlightFailure, ATableOutOfRangeSpeaksTheDecksUnits) {

@@ -92,9 +92,15 @@ inline constexpr MessageSpec no_transition{
     "in the phase of event {0} at t = {1} s event {2} occurred, but the flight's settings do not say which phase "
     "it starts there (FlightSettings::transitions)"};
 
+// {0} the limit, {1} t (s), {2} phase's event
+inline constexpr MessageSpec too_many_events_at_once{
+    "SIM_TOO_MANY_EVENTS_AT_ONCE", Severity::error,
+    "more than {0} events occurred at t = {1} s (in the phase of event {2}) without time advancing: a repeating "
+    "event with REPINC = 0, or events whose criteria are all met at that instant (check REPINC, VALUE and CRTOL)"};
+
 inline constexpr std::array all_messages{
     abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps, table_reads_forces,
-    derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid, no_transition,
+    derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid, no_transition, too_many_events_at_once,
 };
 
 }  // namespace openpost::sim::messages
