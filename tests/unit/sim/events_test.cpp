@@ -199,8 +199,7 @@ $TABLE NAME = 'CD', ARGS = 'MACH', X = 0.0, 0.05, F = 1.0, 1.0, OUTSIDE = 'ERROR
 
 // Issue 24: a repeating event with REPINC = 0 occurs REPNUM times at one instant; 20 000 of them
 // once recursed until the stack overflowed. The cascade is a loop now, capped at 10 000
-// (10 001 here)
-// occurrences at one instant with a clear error; 50 of them simply occur.
+// occurrences at one instant with a clear error (10 001 here); 50 of them simply occur.
 TEST(FlightFailure, ACascadeOfEventsAtOneInstantIsCappedNotACrash) {
   const auto deck = [](int repetitions) {
     return fmt::format(R"($GENDAT
