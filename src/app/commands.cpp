@@ -47,12 +47,17 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
 }  // namespace
 
 int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads) {
+  const std::optional<std::filesystem::path> dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
+  if (!dir) {
+    fmt::print(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
+               deck_path);
+    return kExitUsage;
+  }
   const std::optional<CheckedDeck> checked = read_and_report(deck_path);
   if (!checked) return kExitDeckError;
   try {
-    const std::filesystem::path dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
-    return checked->deck.search ? run_search(checked->deck, dir, threads)
-                                : run_trajectory(checked->deck, checked->flight, dir);
+    return checked->deck.search ? run_search(checked->deck, *dir, threads)
+                                : run_trajectory(checked->deck, checked->flight, *dir);
   } catch (const std::exception& e) {  // an output that cannot be written
     fmt::print(stderr, "openpost run: {}\n", e.what());
     return kExitAborted;

@@ -16,6 +16,10 @@ enum ExitStatus : int {
   kExitAborted = 4,
 };
 
+// The most threads `-j` may ask for (more than any machine this runs on has cores; OpenMP's own
+// limits are far beyond a useful count, and fail or wrap past them).
+inline constexpr std::size_t kMaxThreads = 256;
+
 // `threads`: for a search's sensitivities (0: one per core).
 int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads);
 int check_command(const std::string& deck_path);

@@ -22,8 +22,9 @@ int main(int argc, char** argv) {
   run->add_option("-o,--output", out_dir, "output folder (default: a folder named after the deck, beside it)");
   std::size_t threads = 0;
   run->add_option("-j,--threads", threads,
-                  "threads for a search's perturbed trajectories (default 0: one per core; the results do not depend on it)")
-      ->check(CLI::NonNegativeNumber);
+                  "threads for a search's perturbed trajectories, 0 to 256 (default 0: one per core; the results do "
+                  "not depend on it)")
+      ->check(CLI::Range(std::size_t{0}, app::kMaxThreads));
 
   auto* check = cli.add_subcommand("check", "read and validate a deck only");
   check->add_option("DECK", deck, "the input deck (*.deck)")->required();

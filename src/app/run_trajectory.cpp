@@ -94,9 +94,12 @@ output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& 
 
 }  // namespace
 
-std::filesystem::path default_output_dir(const std::filesystem::path& deck_path) {
+std::optional<std::filesystem::path> default_output_dir(const std::filesystem::path& deck_path) {
   std::filesystem::path dir = deck_path;
-  return dir.replace_extension();
+  dir.replace_extension();
+  const std::filesystem::path name = dir.filename();
+  if (name.empty() || name == "." || name == "..") return std::nullopt;
+  return dir;
 }
 
 int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const std::filesystem::path& out_dir,

@@ -17,7 +17,8 @@ namespace openpost::app {
 int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const std::filesystem::path& out_dir,
                    const std::optional<output::SearchRecord>& search = std::nullopt);
 
-// The default output folder: the deck's path without its extension ("cases/drop.deck" -> "cases/drop").
-[[nodiscard]] std::filesystem::path default_output_dir(const std::filesystem::path& deck_path);
+// The default output folder: the deck's path without its extension ("cases/drop.deck" -> "cases/drop");
+// none when the name leaves no folder of its own ("...deck" would give "..", the deck's parent).
+[[nodiscard]] std::optional<std::filesystem::path> default_output_dir(const std::filesystem::path& deck_path);
 
 }  // namespace openpost::app

@@ -103,6 +103,13 @@ openpost_output_file_test(run_clamped_table_summary ${run_dir}/clamped_table/sum
   "\"clamped_lookups\": {\n    \"CD\": [1-9][0-9]*\n  }")
 set_tests_properties(app.run_clamped_table PROPERTIES FIXTURES_SETUP run_clamped_table)
 set_tests_properties(app.run_clamped_table_summary PROPERTIES FIXTURES_REQUIRED run_clamped_table)
+# Issue 24: -j is checked (100000 once crashed OpenMP, 4294967296 wrapped to 0), and a deck whose
+# name leaves no folder of its own ("...deck" gave "..", the deck's parent) needs -o: exit 1.
+openpost_cli_test(run_threads_out_of_range 1 "--threads: Value 100000 not in range 0 to 256"
+  run ${run_decks}/abort_altmin.deck -j 100000 -o ${run_dir}/threads)
+configure_file(${run_decks}/abort_altmin.deck ${CMAKE_CURRENT_BINARY_DIR}/escape/...deck COPYONLY)
+openpost_cli_test(run_deck_name_without_folder 1 "the deck's name '.*\\.\\.\\.deck' gives no output folder of its own: give one with -o"
+  run ${CMAKE_CURRENT_BINARY_DIR}/escape/...deck)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 # A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).
