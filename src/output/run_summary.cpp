@@ -71,7 +71,9 @@ std::string summary_json(const RunSummary& summary) {
   out["clamped_lookups"] = ordered_json::object();
   for (const math::TableClampCount& c : summary.clamped_lookups) out["clamped_lookups"][c.table] = c.count;
   if (summary.search) out["search"] = search_json(*summary.search, summary.units);
-  return out.dump(2) + "\n";
+  // A deck's file name or a table's name may hold bytes that are not UTF-8 (a Latin-1 name): each
+  // such byte is written as U+FFFD rather than losing the summary (issue 24).
+  return out.dump(2, ' ', false, ordered_json::error_handler_t::replace) + "\n";
 }
 
 }  // namespace openpost::output

@@ -54,5 +54,20 @@ TEST(RunSummary, NoSearchNoSearchKey) {
   EXPECT_TRUE(j["events"].is_array());
 }
 
+// Issue 24: a deck file named in Latin-1 ("caf\xE9.deck") or a byte 0xFF in an abort reason
+// made the JSON writer throw (type_error.316) and the summary was lost. Each invalid byte is now
+// U+FFFD, and the clamped look-ups are listed by table.
+TEST(RunSummary, TextThatIsNotUtf8IsReplacedNotLost) {
+  RunSummary s;
+  s.status = RunStatus::aborted;
+  s.reason = "table 'CD\xFF' outside its range";
+  s.deck = "caf\xE9.deck";
+  s.clamped_lookups.push_back({"CL", 12});
+  const auto j = nlohmann::json::parse(summary_json(s));
+  EXPECT_EQ(j["deck"], "caf\xEF\xBF\xBD.deck");
+  EXPECT_EQ(j["reason"], "table 'CD\xEF\xBF\xBD' outside its range");
+  EXPECT_EQ(j["clamped_lookups"]["CL"], 12);
+}
+
 }  // namespace
 }  // namespace openpost::output
