@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "deck_summary.hpp"
+#include "console.hpp"
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/nearest_name.hpp"
 #include "openpost/core/text.hpp"
@@ -33,14 +34,14 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
     if (std::optional<sim::FlightSettings> flight = scenario::flight_settings(*deck, diagnostics);
         flight && !diagnostics.has_errors())
       checked = CheckedDeck{std::move(*deck), std::move(*flight)};
-  for (const Diagnostic& d : diagnostics.items()) fmt::print(stderr, "{}\n", format_diagnostic(d));
+  for (const Diagnostic& d : diagnostics.items()) say(stderr, "{}\n", format_diagnostic(d));
   const std::size_t errors = diagnostics.error_count();
   const std::size_t warnings = diagnostics.items().size() - errors;
   if (errors > 0)
-    fmt::print(stderr, "{}: {} error(s), {} warning(s): nothing was run, nothing was written.\n", deck_path, errors,
+    say(stderr, "{}: {} error(s), {} warning(s): nothing was run, nothing was written.\n", deck_path, errors,
                warnings);
   else if (warnings > 0)
-    fmt::print(stderr, "{}: {} warning(s).\n", deck_path, warnings);
+    say(stderr, "{}: {} warning(s).\n", deck_path, warnings);
   return checked;
 }
 
@@ -49,7 +50,7 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
 int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads) {
   const std::optional<std::filesystem::path> dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
   if (!dir) {
-    fmt::print(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
+    say(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
                deck_path);
     return kExitUsage;
   }
@@ -59,7 +60,7 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
     return checked->deck.search ? run_search(checked->deck, *dir, threads)
                                 : run_trajectory(checked->deck, checked->flight, *dir);
   } catch (const std::exception& e) {  // an output that cannot be written
-    fmt::print(stderr, "openpost run: {}\n", e.what());
+    say(stderr, "openpost run: {}\n", e.what());
     return kExitAborted;
   }
 }
@@ -67,7 +68,7 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
 int check_command(const std::string& deck_path) {
   const std::optional<CheckedDeck> checked = read_and_report(deck_path);
   if (!checked) return kExitDeckError;
-  fmt::print("{}", summarize(checked->deck));
+  say("{}", summarize(checked->deck));
   return kExitDone;
 }
 
@@ -80,10 +81,10 @@ int vars_command(const std::optional<std::string>& word) {
       shown.push_back(&v);
   if (shown.empty()) {
     const auto near = nearest_name(filter, variable_names());
-    fmt::print(stderr, "no variable matches '{}'{}\n", *word, near ? fmt::format("; did you mean '{}'?", *near) : "");
+    say(stderr, "no variable matches '{}'{}\n", *word, near ? fmt::format("; did you mean '{}'?", *near) : "");
     return kExitUsage;
   }
-  fmt::print("{}", format_variable_list(shown));
+  say("{}", format_variable_list(shown));
   return kExitDone;
 }
 

@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -11,6 +12,9 @@
 
 int main(int argc, char** argv) {
   namespace app = openpost::app;
+  // A closed console (standard output piped into `head`) fails a write instead of ending the
+  // program, which then still writes its output files (console.hpp).
+  std::signal(SIGPIPE, SIG_IGN);
   CLI::App cli{"OpenPOST: simulate and optimize point-mass trajectories (a modern POST)", "openpost"};
   cli.set_version_flag("--version", std::string("openpost ") + app::kVersion);
   cli.require_subcommand(1);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "console.hpp"
 #include "openpost/core/units.hpp"
 #include "openpost/input/search_definition.hpp"
 #include "openpost/core/variables.hpp"
@@ -141,7 +142,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   std::string header = fmt::format("{:>5} {:>16} {:>11} {:>6} {:>10} {:>10} {:>10} {:>6}", "iter", "cost", "c_error",
                                    "active", "step", "opt_step", "corr_step", "traj");
   for (const SearchColumn& c : columns) header += fmt::format(" {:>16}", c.name);
-  fmt::print("search: {}{}, {} variable(s), {} constraint(s){}\n{}\n", optimize::method_description(*method),
+  say("search: {}{}, {} variable(s), {} constraint(s){}\n{}\n", optimize::method_description(*method),
              decomposed ? " on the master problem of a decomposition" : "", spec.variables.size(),
              spec.constraints.size(),
              spec.cost && *method != optimize::SearchMethod::target
@@ -152,7 +153,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   optimize::SearchSettings settings = settings_of(definition);
   settings.threads = threads;
   settings.on_iteration = [&](const optimize::IterationReport& r) {
-    fmt::print("{}\n", iteration_line(r, columns, deck.units));
+    say("{}\n", iteration_line(r, columns, deck.units));
     std::fflush(stdout);
     output::IterationRecord record{.iteration = static_cast<int>(r.iteration),
                                    .cost = r.weighted_cost,
@@ -168,7 +169,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
     iterations.push_back(std::move(record));
   };
   const optimize::SearchResult result = optimize::solve(*method, model, spec, settings);
-  fmt::print("search {}: {} ({} iterations, {} trajectories); constraint error {:.4g} tolerances\n",
+  say("search {}: {} ({} iterations, {} trajectories); constraint error {:.4g} tolerances\n",
              result.converged ? "converged" : "did not converge", result.reason, result.iterations, result.evaluations,
              result.constraint_error);
   std::vector<std::string> headers;
@@ -194,7 +195,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
   Diagnostics problems;
   const std::optional<sim::FlightSettings> flight = scenario::flight_settings(final_deck, problems);
   if (!flight) {
-    fmt::print(stderr, "the final trajectory cannot be set up: {}\n", sim::messages::first_error_text(problems));
+    say(stderr, "the final trajectory cannot be set up: {}\n", sim::messages::first_error_text(problems));
     return kExitAborted;
   }
   return run_trajectory(final_deck, *flight, out_dir, search_record(definition, result, u, values, targets));

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "console.hpp"
 #include "openpost/atmosphere/factory.hpp"
 #include "openpost/core/units.hpp"
 #include "openpost/input/schema.hpp"
@@ -67,12 +68,12 @@ class CsvRows final : public sim::TrajectoryObserver {
 void print_event_table(const sim::FlightResult& result, const std::vector<output::Column>& columns, UnitSystem units) {
   std::string header = fmt::format("{:>10} {:>16}", "event", "time[s]");
   for (const output::Column& c : columns) header += fmt::format(" {:>18}", output::column_name(c, units));
-  fmt::print("{}\n", header);
+  say("{}\n", header);
   for (const sim::EventOccurrence& e : result.events) {
     std::string line = fmt::format("{:>10} {:>16.6f}", e.number, e.time_s);
     for (const output::Column& c : columns)
       line += fmt::format(" {:>18.10g}", from_si(e.values[c.variable], c.dimension, units));
-    fmt::print("{}\n", line);
+    say("{}\n", line);
   }
 }
 
@@ -115,7 +116,7 @@ int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, c
     const auto now = std::chrono::steady_clock::now();
     if (now - last_report < std::chrono::seconds(2)) return;
     last_report = now;
-    fmt::print(stderr, "  ... t = {:.3f} s, in the phase of event {}\n", time_s, phase_event);
+    say(stderr, "  ... t = {:.3f} s, in the phase of event {}\n", time_s, phase_event);
   };
   const sim::FlightResult result = sim::fly(flight, &rows, options);
   rows.commit();
@@ -128,13 +129,13 @@ int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, c
   print_event_table(result, columns, deck.units);
   // Data used outside its range (STYLE.md P9): each table and atmosphere floor that clamped, once.
   for (const math::TableClampCount& c : result.clamp_counts)
-    fmt::print(stderr, "warning: {} '{}' was asked outside its range {} time(s) and held its end value ({}){}\n",
+    say(stderr, "warning: {} '{}' was asked outside its range {} time(s) and held its end value ({}){}\n",
                is_atmosphere_name(c.table) ? "atmosphere" : "table", c.table, c.count,
                is_atmosphere_name(c.table) ? "ATMOUT = 'CLAMP'" : "OUTSIDE = 'CLAMP'",
                search ? ": the search's result used clamped data" : "");
   const bool done = result.end == sim::FlightEnd::final_event;
-  fmt::print(done ? stdout : stderr, "{}{}\n", done ? "" : "trajectory aborted: ", result.reason);
-  fmt::print("{} steps ({} more while locating events); outputs in {}\n", result.steps, result.trial_steps,
+  say(done ? stdout : stderr, "{}{}\n", done ? "" : "trajectory aborted: ", result.reason);
+  say("{} steps ({} more while locating events); outputs in {}\n", result.steps, result.trial_steps,
              out_dir.string());
   if (!done) return 4;
   return search && !search->converged ? 3 : 0;

@@ -110,6 +110,11 @@ openpost_cli_test(run_threads_out_of_range 1 "--threads: Value 100000 not in ran
 configure_file(${run_decks}/abort_altmin.deck ${CMAKE_CURRENT_BINARY_DIR}/escape/...deck COPYONLY)
 openpost_cli_test(run_deck_name_without_folder 1 "the deck's name '.*\\.\\.\\.deck' gives no output folder of its own: give one with -o"
   run ${CMAKE_CURRENT_BINARY_DIR}/escape/...deck)
+# Issue 24 defect 4: a search piped into `head` was killed by SIGPIPE (exit 141) before writing its
+# files. A closed console now only drops lines: exit 0, and the files are there.
+find_program(OPENPOST_BASH bash REQUIRED)
+add_test(NAME app.run_search_into_closed_pipe
+  COMMAND ${OPENPOST_BASH} -c "rm -rf '${run_dir}/closed_pipe' && '$<TARGET_FILE:openpost>' run '${PROJECT_SOURCE_DIR}/examples/goddard_rocket_search.deck' -o '${run_dir}/closed_pipe' | head -c 1 > /dev/null; status=\${PIPESTATUS[0]}; test \$status -eq 0 && test -s '${run_dir}/closed_pipe/summary.json' && test -s '${run_dir}/closed_pipe/iterations.csv'")
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 # A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).
