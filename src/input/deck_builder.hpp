@@ -34,7 +34,7 @@ void check_auxiliary(const Deck& deck, Diagnostics& out);   // auxiliary_setting
 
 // "$GENDAT (event 2)": how diagnostics name a phase's group.
 [[nodiscard]] std::string phase_label(const Phase& p);
-void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out);
+void check_search(const BoundGroup& search, const std::vector<Phase>& phases, UnitSystem units, Diagnostics& out);
 
 // "one of the event numbers: 1, 10, 20.5", the expected text of a reference to an event.
 [[nodiscard]] std::string expected_event_numbers(const std::vector<Phase>& phases);

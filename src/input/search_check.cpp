@@ -9,6 +9,7 @@
 
 #include "deck_builder.hpp"
 #include "input_reference.hpp"
+#include "value_text.hpp"
 #include "openpost/input/deck_messages.hpp"
 
 namespace openpost::input {
@@ -74,7 +75,7 @@ void check_decomposition(const BoundGroup& search, Diagnostics& out) {
 
 }  // namespace
 
-void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Diagnostics& out) {
+void check_search(const BoundGroup& search, const std::vector<Phase>& phases, UnitSystem units, Diagnostics& out) {
   const InputSet& s = search.values;
   const auto loc_of = [&](InputId id) -> const SourceLoc& {
     const InputValue* v = s.find(id);
@@ -118,6 +119,21 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Di
     const auto ref = parse_input_reference(std::get<std::string>(*name));
     if (!phase || !ref) continue;
     const InputSpec& spec = input_spec(ref->input);
+    // The starting value and the bounds lie in the input's own range (U(i) = -1 of DT would fly
+    // backwards), and the perturbation moves it.
+    for (const InputId given : {kStart, input_id("UMIN"), input_id("UMAX")}) {
+      const std::optional<double> value = s.real(given, i);
+      if (!value) continue;
+      const bool below = spec.min_exclusive ? *value <= spec.min_si : *value < spec.min_si;
+      if (below || *value > spec.max_si)
+        report(out,
+               make_diagnostic(msg::kSearchValueOutOfRange, input_spec(given).name, i,
+                               from_si(*value, spec.dimension, units), spec.name, i),
+               loc_of(given), key(given, i), expectation(spec, spec.dimension, units));
+    }
+    if (const std::optional<double> perturbation = s.real(input_id("PERT"), i); perturbation && !(*perturbation > 0.0))
+      report(out, make_diagnostic(msg::kSearchPerturbationNotPositive, i, from_si(*perturbation, spec.dimension, units), i),
+             loc_of(input_id("PERT")), key(input_id("PERT"), i), "PERT(i) > 0");
     if (spec.scope == Scope::first_event && phase != &phases.front()) {
       report(out, make_diagnostic(msg::kSearchInputNotAtEvent, i, std::get<std::string>(*name), phase->event_number),
              loc_of(kIndependentEvent), key(kIndependentEvent, i), fmt::format("INDPH({}) = {}", i, phases.front().event_number));

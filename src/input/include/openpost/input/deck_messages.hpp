@@ -97,6 +97,10 @@ inline constexpr MessageSpec kSearchNoSuchEvent{"SEARCH_NO_SUCH_EVENT", S::error
 inline constexpr MessageSpec kSearchNoObjective{"SEARCH_OBJECTIVE_INCOMPLETE", S::error, "{} is set but {} is not"};
 inline constexpr MessageSpec kSearchNoStartValue{"SEARCH_NO_START_VALUE", S::error,
                                                  "INDVR({}) = '{}' has no value at event {} and no U({}) is given"};
+inline constexpr MessageSpec kSearchValueOutOfRange{"SEARCH_VALUE_OUT_OF_RANGE", S::error,
+                                                  "{}({}) = {} is outside the range of {}, the input INDVR({}) varies"};
+inline constexpr MessageSpec kSearchPerturbationNotPositive{"SEARCH_PERTURBATION_NOT_POSITIVE", S::error,
+                                                           "PERT({}) = {} does not perturb INDVR({}): it must be > 0"};
 inline constexpr MessageSpec kSearchBoundsCrossed{"SEARCH_BOUNDS_CROSSED", S::error,
                                                   "UMIN({}) is above UMAX({}): INDVR({}) has no allowed value"};
 inline constexpr MessageSpec kSearchInputNotAtEvent{"SEARCH_INPUT_NOT_AT_EVENT", S::error,
@@ -129,7 +133,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kImpulseGivenTwice, kImpulseIspMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent, kSearchBoundsCrossed, kSearchSegmentInequality, kSearchTargetNotInSegment,
-    kSearchSegmentNotSquare, kSearchNoMasterVariable,
+    kSearchSegmentNotSquare, kSearchNoMasterVariable, kSearchValueOutOfRange, kSearchPerturbationNotPositive,
 });
 
 }  // namespace openpost::input::messages
