@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -35,9 +36,12 @@ std::optional<Deck> read_deck_text(std::string_view text, const std::string& pat
 }
 
 std::optional<Deck> read_deck(const std::string& path, Diagnostics& out) {
+  std::error_code ec;
+  // A folder opens as an empty stream on Linux: say what it is (it said "no $GENDAT group").
+  const bool folder = std::filesystem::is_directory(path, ec);
   std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    Diagnostic d = make_diagnostic(messages::kDeckUnreadable, std::strerror(errno));
+  if (folder || !in) {
+    Diagnostic d = make_diagnostic(messages::kDeckUnreadable, folder ? "it is a folder, not a file" : std::strerror(errno));
     d.loc.file = path;
     d.expected = "a readable deck file";
     out.add(std::move(d));

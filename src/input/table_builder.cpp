@@ -149,7 +149,9 @@ void check_aerodynamics(const std::vector<Phase>& phases, Diagnostics& out) {
     const double area = p.inputs.real(kArea).value_or(0.0);
     if (form != "NONE" && !(area > 0.0) && (p.inputs.set_here(kAero) || p.inputs.set_here(kArea))) {
       const InputValue* where = p.inputs.set_here(kArea) ? p.inputs.find(kArea) : p.inputs.find(kAero);
-      report(out, make_diagnostic(msg::kAeroReferenceAreaMissing, form, area), where->loc,
+      // "it is 0" only when a group gave 0: an SREF refused where it was set (SREF = -1) is not 0.
+      const std::string given = p.inputs.element(kArea, 1) ? fmt::format("it is {}", area) : std::string("none is given");
+      report(out, make_diagnostic(msg::kAeroReferenceAreaMissing, form, given), where->loc,
              fmt::format("{} / SREF", phase_label(p)), "SREF = <the reference area>");
     }
     const InputId needed = form == "LIFTDRAG" ? input_id("CDT") : input_id("CAT");

@@ -83,7 +83,7 @@ inline constexpr MessageSpec kJettisonEventInvalid{
     "JETTISON_EVENT_INVALID", S::error,
     "JETPEV = {} at event {}: it must name an earlier event, with JETPRP = 'EVENT'"};
 inline constexpr MessageSpec kAeroReferenceAreaMissing{"AERO_REFERENCE_AREA_MISSING", S::error,
-                                                       "AERO = '{}' needs a reference area SREF > 0 (it is {})"};
+                                                       "AERO = '{}' needs a reference area SREF > 0 ({})"};
 // ---- environment
 inline constexpr MessageSpec kModelInputMissing{"MODEL_INPUT_MISSING", S::error, "{} = '{}' needs {}"};
 inline constexpr MessageSpec kWindFormConflict{"WIND_FORM_CONFLICT", S::error,
