@@ -59,9 +59,9 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
   try {
     return checked->deck.search ? run_search(checked->deck, *dir, threads)
                                 : run_trajectory(checked->deck, checked->flight, *dir);
-  } catch (const std::exception& e) {  // an output that cannot be written
-    say(stderr, "openpost run: {}\n", e.what());
-    return kExitAborted;
+  } catch (const std::exception& e) {  // an output that cannot be written, or a bug
+    say(stderr, "openpost run: the outputs could not be written: {}\n", e.what());
+    return kExitOutputFailed;
   }
 }
 

@@ -14,6 +14,7 @@ enum ExitStatus : int {
   kExitDeckError = 2,      // deck error, nothing run; also: command not yet available
   kExitNotConverged = 3,
   kExitAborted = 4,
+  kExitOutputFailed = 5,   // the outputs could not be written, or an internal error (not a DECK.md status)
 };
 
 // The most threads `-j` may ask for (more than any machine this runs on has cores; OpenMP's own

@@ -117,6 +117,10 @@ add_test(NAME app.run_search_into_closed_pipe
   COMMAND ${OPENPOST_BASH} -c "rm -rf '${run_dir}/closed_pipe' && '$<TARGET_FILE:openpost>' run '${PROJECT_SOURCE_DIR}/examples/goddard_rocket_search.deck' -o '${run_dir}/closed_pipe' | head -c 1 > /dev/null; status=\${PIPESTATUS[0]}; test \$status -eq 0 && test -s '${run_dir}/closed_pipe/summary.json' && test -s '${run_dir}/closed_pipe/iterations.csv'")
 # Issue 24 defect 12: a folder given as the deck says so (it said "no $GENDAT group").
 openpost_cli_test(check_folder_as_deck 2 "cannot open the deck: it is a folder, not a file" check ${run_decks})
+# Issue 24 defect 12: outputs that cannot be written have their own exit status, 5 (they shared
+# 4, "aborted", with the trajectory): here the folder would lie under a file.
+openpost_cli_test(run_output_not_writable 5 "openpost run: the outputs could not be written: "
+  run ${run_decks}/abort_altmin.deck -o ${run_decks}/abort_altmin.deck/outputs)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 # A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).
