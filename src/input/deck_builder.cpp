@@ -81,6 +81,13 @@ void check_events(const std::vector<const BoundGroup*>& gendat, Diagnostics& out
       if (g.values.has(kCriterion) && !g.was_assigned(kValue) && !(repeating && has_list))
         report(out, make_diagnostic(msg::kValueMissing, shown), loc_of(g, kCriterion), key_of(g, kCriterion),
                "VALUE = <the criterion's value at the event>");
+      // TIME starts at 0 and TDURP at each phase's start, and both only grow: a negative value is
+      // never reached (the flight ran to its step cap; issue 24).
+      const std::optional<VariableId> criterion = g.values.variable(kCriterion);
+      if (const std::optional<double> value = g.values.real(kValue);
+          criterion && value && *value < 0.0 && (*criterion == variable_id("TIME") || *criterion == variable_id("TDURP")))
+        report(out, make_diagnostic(msg::kTimeNeverReached, shown, variable_info(*criterion).name, *value),
+               loc_of(g, kValue), key_of(g, kValue), fmt::format("VALUE >= 0 s of {}", variable_info(*criterion).name));
     }
     const double n = number.value_or(k == 0 ? 1.0 : previous.value_or(0.0));
     if (previous && number && !(*number > *previous))

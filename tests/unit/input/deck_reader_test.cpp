@@ -224,7 +224,7 @@ TEST(DeckReader, ReportsEveryErrorInOnePass) {
   EXPECT_EQ(d.items()[1].suggestion, "did you mean 'ALTITO'?");
   EXPECT_EQ(d.items()[5].suggestion, "did you mean 'TIME'?");
   EXPECT_EQ(d.items()[3].expected, "a number in deg, from -90 deg to 90 deg");
-  EXPECT_EQ(d.items()[4].expected, "a number in s, > 0 s");
+  EXPECT_EQ(d.items()[4].expected, "a number in s, >= 1e-06 s");  // DT: at least 1 us
 }
 
 TEST(DeckReader, RepeatedAssignmentIsAWarningAndTheLaterValueWins) {

@@ -37,6 +37,8 @@ inline constexpr MessageSpec kFirstEventOnly{"FIRST_EVENT_ONLY", S::error, "{} c
 inline constexpr MessageSpec kEventMissing{"EVENT_MISSING", S::error, "this $GENDAT does not say which EVENT it is"};
 inline constexpr MessageSpec kEventNotIncreasing{"EVENT_NOT_INCREASING", S::error,
                                                  "event {} does not follow event {}: event numbers must increase"};
+inline constexpr MessageSpec kTimeNeverReached{"EVENT_TIME_NEVER_REACHED", S::error,
+                                              "event {} waits for {} = {} s, which is never reached: it starts at 0 and only grows"};
 inline constexpr MessageSpec kCriterionMissing{"CRITERION_MISSING", S::error, "event {} has no criterion (CRITR)"};
 inline constexpr MessageSpec kValueMissing{"VALUE_MISSING", S::error, "event {} has a criterion but no VALUE"};
 inline constexpr MessageSpec kFirstEventCriterion{"FIRST_EVENT_CRITERION", S::error,
@@ -124,6 +126,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kInputInOtherGroup, kNotAnArray, kSubscriptCount, kSubscriptOutOfRange, kTooManyValues, kWrongType,
     kNotAnInteger, kUnknownChoice, kUnknownVariable, kUnknownInputName, kOutOfRange, kDuplicateAssignment,
     kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,
+    kTimeNeverReached,
     kRepeatIncomplete, kRepeatOnlyForRepeating, kFesnMissing, kFesnNoSuchEvent, kPositionMissing,
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
     kRangeEventMissing, kEpochMalformed, kEpochWithSunAngles, kTargetConflict, kTargetIncomplete,

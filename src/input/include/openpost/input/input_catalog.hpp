@@ -179,9 +179,9 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     // ---- $GENDAT: integration and output ------------------------------------------------------
     typed_input("INTEG", V::choice).one_of(kIntegrators).defaults("'RK4'")
         .about("integration", "integrator: Runge-Kutta 4, Shanks 8th order (12 stages), variable-step variable-order Adams (CVODE), Laplace's two-body f and g (Eqs. VI-27 to VI-31) or Encke's method (VI-32 to VI-34); docs/integrators.md"),
-    real_input("DT", D::time).above(0.0).defaults("1.0")
-        .about("integration", "integration step; for ADAMS the interval at which its steps are checked for events and prints (its own steps vary)"),
-    real_input("DTRUAN", D::angle).above(0.0).at_most(180.0 * kDeg)
+    real_input("DT", D::time).at_least(1e-6).defaults("1.0")
+        .about("integration", "integration step, at least 1 us (a smaller one spends the 20 million steps of a phase in 20 s of flight); for ADAMS the interval at which its steps are checked for events and prints (its own steps vary)"),
+    real_input("DTRUAN", D::angle).at_least(1e-6).at_most(180.0 * kDeg)
         .about("integration", "integration step as an increment of true anomaly instead of DT (Eq. VI-35); the conic must be closed or the increment reachable (OpenPOST input)"),
     typed_input("ENCKEM", V::choice).one_of(kEnckeMethods).defaults("'RK4'")
         .about("integration", "INTEG = 'ENCKE': the Runge-Kutta method that integrates the deviation from the osculating conic, rectified every step (not Adams: docs/integrators.md, section 8.3) (OpenPOST input)"),
