@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <span>
 #include <string_view>
 
-#include "deck_summary.hpp"
 #include "console.hpp"
+#include "deck_summary.hpp"
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/nearest_name.hpp"
 #include "openpost/core/text.hpp"
@@ -19,6 +21,9 @@
 namespace openpost::app {
 
 namespace {
+
+// The most diagnostics a check prints; the count of the rest follows them.
+constexpr std::size_t kMaxDiagnosticsShown = 100;
 
 struct CheckedDeck {
   input::Deck deck;
@@ -34,7 +39,12 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
     if (std::optional<sim::FlightSettings> flight = scenario::flight_settings(*deck, diagnostics);
         flight && !diagnostics.has_errors())
       checked = CheckedDeck{std::move(*deck), std::move(*flight)};
-  for (const Diagnostic& d : diagnostics.items()) say(stderr, "{}\n", format_diagnostic(d));
+  // At most kMaxDiagnosticsShown (a line of a million commas gave a million errors, 218 MB).
+  const std::span<const Diagnostic> shown(diagnostics.items().data(),
+                                          std::min(diagnostics.items().size(), kMaxDiagnosticsShown));
+  for (const Diagnostic& d : shown) say(stderr, "{}\n", format_diagnostic(d));
+  if (shown.size() < diagnostics.items().size())
+    say(stderr, "... and {} more not shown\n", diagnostics.items().size() - shown.size());
   const std::size_t errors = diagnostics.error_count();
   const std::size_t warnings = diagnostics.items().size() - errors;
   if (errors > 0)

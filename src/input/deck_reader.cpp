@@ -47,9 +47,18 @@ std::optional<Deck> read_deck(const std::string& path, Diagnostics& out) {
     out.add(std::move(d));
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
-  return read_deck_text(text.str(), path, out);
+  // At most kMaxDeckBytes: a deck is text a person writes (/dev/zero never ended).
+  std::string text(kMaxDeckBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (text.size() > kMaxDeckBytes) {
+    Diagnostic d = make_diagnostic(messages::kDeckTooLarge, kMaxDeckBytes / (1024 * 1024));
+    d.loc.file = path;
+    d.expected = "a deck of at most 16 MiB";
+    out.add(std::move(d));
+    return std::nullopt;
+  }
+  return read_deck_text(text, path, out);
 }
 
 }  // namespace openpost::input

@@ -121,6 +121,13 @@ openpost_cli_test(check_folder_as_deck 2 "cannot open the deck: it is a folder, 
 # 4, "aborted", with the trajectory): here the folder would lie under a file.
 openpost_cli_test(run_output_not_writable 5 "openpost run: the outputs could not be written: "
   run ${run_decks}/abort_altmin.deck -o ${run_decks}/abort_altmin.deck/outputs)
+# Issue 24 defect 5: bounded resources from tiny or endless decks: a stream that never ends is
+# refused at 16 MiB, and a line of 200 000 commas prints 100 of its errors and the count.
+openpost_cli_test(check_endless_stream 2 "the deck is larger than 16 MiB \\[DECK_TOO_LARGE\\]" check /dev/zero)
+string(REPEAT "," 200000 commas)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/commas.deck "$GENDAT\n  PRNT = ${commas}\n$END\n")
+openpost_cli_test(check_errors_shown_bounded 2 "\\.\\.\\. and 199900 more not shown\n[^\n]*commas.deck: 200000 error\\(s\\)"
+  check ${CMAKE_CURRENT_BINARY_DIR}/commas.deck)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 # A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).

@@ -12,6 +12,7 @@ using S = Severity;
 
 // ---- files and groups
 inline constexpr MessageSpec kDeckUnreadable{"DECK_UNREADABLE", S::error, "cannot open the deck: {}"};
+inline constexpr MessageSpec kDeckTooLarge{"DECK_TOO_LARGE", S::error, "the deck is larger than {} MiB"};
 inline constexpr MessageSpec kDeckEmpty{"DECK_NO_GENDAT", S::error, "the deck has no $GENDAT group"};
 inline constexpr MessageSpec kUnknownGroup{"UNKNOWN_GROUP", S::error, "unknown group ${}"};
 inline constexpr MessageSpec kMonteNotAvailable{"MONTE_NOT_AVAILABLE", S::error,
@@ -122,7 +123,7 @@ inline constexpr MessageSpec kSearchNoMasterVariable{
     "no variable"};
 
 inline constexpr auto kAll = std::to_array<MessageSpec>({
-    kDeckUnreadable, kDeckEmpty, kUnknownGroup, kMonteNotAvailable, kSearchRepeated, kUnknownInput,
+    kDeckUnreadable, kDeckTooLarge, kDeckEmpty, kUnknownGroup, kMonteNotAvailable, kSearchRepeated, kUnknownInput,
     kInputInOtherGroup, kNotAnArray, kSubscriptCount, kSubscriptOutOfRange, kTooManyValues, kWrongType,
     kNotAnInteger, kUnknownChoice, kUnknownVariable, kUnknownInputName, kOutOfRange, kDuplicateAssignment,
     kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,

@@ -2,6 +2,7 @@
 // The deck reader's one entry point: lex and parse (namelist.hpp), bind to the schema
 // (schema.hpp), validate the whole deck, and return it, or nothing and every problem found.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -10,6 +11,9 @@
 #include "openpost/input/deck.hpp"
 
 namespace openpost::input {
+
+// The largest deck read_deck takes (a larger file, or a stream that does not end, is DECK_TOO_LARGE).
+inline constexpr std::size_t kMaxDeckBytes = 16 * 1024 * 1024;
 
 // Reads the deck at `path`. Diagnostics (errors and warnings) go to `out`; a deck is returned
 // only when there is no error.

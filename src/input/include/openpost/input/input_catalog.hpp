@@ -47,7 +47,8 @@ inline constexpr std::size_t kMaxRepeatValues = 100;
 inline constexpr std::size_t kMaxUserIntegrals = kUserIntegralCount;  // the INTG1 .. INTG10 output variables
 inline constexpr std::size_t kMaxSearchVariables = 100;
 inline constexpr std::size_t kMaxBreakpoints = 100000;
-inline constexpr std::size_t kMaxTableValues = 10000000;
+inline constexpr std::size_t kMaxTableValues = 1000000;  // 100 x 100 x 100; F(10000000) took 474 MB
+inline constexpr double kMaxRepetitions = 100000;        // REPNUM: each occurrence is an event of the summary
 
 inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     // ---- $GENDAT: the event ------------------------------------------------------------------
@@ -62,8 +63,8 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
         .about("event", "direction in which CRITR must pass VALUE: either, increasing or decreasing (OpenPOST input)"),
     real_input("REPINC").dimension_of("CRITR").at(S::event)
         .about("event", "repeating event: increment of VALUE between occurrences"),
-    typed_input("REPNUM", V::integer).at_least(1.0).at(S::event)
-        .about("event", "repeating event: number of occurrences"),
+    typed_input("REPNUM", V::integer).within(1.0, kMaxRepetitions).at(S::event)
+        .about("event", "repeating event: number of occurrences, at most 100 000"),
     real_input("REPVAL").dimension_of("CRITR").array(kMaxRepeatValues).at(S::event)
         .about("event", "repeating event: the list of criterion values, instead of REPINC/REPNUM"),
     // ---- $GENDAT: problem set-up (first event) ----------------------------------------------
