@@ -29,6 +29,9 @@ namespace detail {
 
 using integrators::DerivativeStatus;
 
+// Faster than any body's escape speed (the Sun's is 618 km/s): no trajectory flies so (physical()).
+constexpr double kMaxPhysicalSpeed_m_s = 1.0e6;
+
 // The most event occurrences one instant may see (a cascade of events met at once).
 constexpr std::size_t kMaxEventsAtOneInstant = 10'000;
 
@@ -179,7 +182,7 @@ class Flight {
     g_start_.resize(watches_.size());
     for (std::size_t w = 0; w < watches_.size(); ++w) g_start_[w] = values_[watches_[w].variable] - watches_[w].target;
     if (auto* adams = std::get_if<integrators::Adams>(&*stepper_)) return adams_step(*adams, t0, dt, lands_on_print);
-    if (!advance(t0, x_, dt, values_)) return false;
+    if (!advance(t0, x_, dt, values_) || !physical(t0 + dt)) return false;
     ++result_.steps;
     t_ = t0 + dt;
     if (options_.progress && result_.steps % options_.progress_every_steps == 0)
@@ -257,6 +260,7 @@ class Flight {
     t_ = root.found ? root.t : t0 + dt;
     // Every variable at the step's end (CVODE's last evaluation is inside its last internal step).
     evaluate_watched(t_, x_, values_);
+    if (!physical(t_)) return false;
     if (options_.progress && result_.steps % options_.progress_every_steps == 0)
       options_.progress(t_, setup_->event_number);
     if (!root.found) {
@@ -269,6 +273,23 @@ class Flight {
       if (root.which[w] != 0 || std::abs(values_[watches_[w].variable] - watches_[w].target) <= watches_[w].tolerance)
         met.push_back(w);
     return meet(met);
+  }
+
+  // Whether the state a step reached at t is one a trajectory can have: a step that carried the
+  // vehicle past half-way to the planet's centre, or faster than 1000 km/s (any body's escape
+  // speed), is a step too large for its forces or a flight through the planet, whose events it
+  // must not meet (issue 24: a sphere at 1.4e20 ft/s met its ALTITO event and exited 0).
+  bool physical(double t) {
+    const double radius = values_[variable_id("GCRAD")];
+    const double speed = values_[variable_id("VELI")];
+    const double inner = 0.5 * setup_->model.planet.polar_radius_m;
+    if (radius >= inner && speed <= kMaxPhysicalSpeed_m_s) return true;
+    const std::string why = radius < inner
+                                ? fmt::format("its distance from the planet's centre is {}, less than half the polar radius",
+                                              messages::quantity_text(radius, Dimension::length, settings_->units))
+                                : fmt::format("its inertial speed is {}, more than 1000 km/s",
+                                              messages::quantity_text(speed, Dimension::speed, settings_->units));
+    return fail(make_diagnostic(messages::state_not_physical, number_text(setup_->event_number), t, why));
   }
 
   // The watches `met` at t_: a pseudo-abort ends the flight; else their events occur.

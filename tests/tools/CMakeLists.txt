@@ -128,6 +128,9 @@ string(REPEAT "," 200000 commas)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/commas.deck "$GENDAT\n  PRNT = ${commas}\n$END\n")
 openpost_cli_test(check_errors_shown_bounded 2 "\\.\\.\\. and 199900 more not shown\n[^\n]*commas.deck: 200000 error\\(s\\)"
   check ${CMAKE_CURRENT_BINARY_DIR}/commas.deck)
+# Issue 24 defect 8: a state past any physical bound stops the flight with its cause (exit 4).
+openpost_cli_test(run_through_the_planet 4 "at t = 300 s: the state left every physical bound \\(its distance from the planet's centre is [0-9.]+ m, less than half the polar radius\\)"
+  run ${run_decks}/through_the_planet.deck -o ${run_dir}/through_the_planet)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 # A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).

@@ -21,12 +21,14 @@ namespace openpost::scenario {
 namespace {
 
 // What the flight itself may report: these depend on the state flown, not on the deck alone.
-constexpr std::array<std::string_view, 5> kRunTimeFailures{
+constexpr std::array<std::string_view, 7> kRunTimeFailures{
     "SIM_STEP_FAILED",        // a step that failed: a table under ERROR, an integrator, a mass change
     "SIM_TOO_MANY_STEPS",     // an event never reached
     "SIM_NO_EVENT_LEFT",      // the secondary events that could end the phase were cancelled
     "SIM_ABORT_NOT_LOCATED",  // a pseudo-abort the locator could not pin down
     "SIM_PHASE_NOT_BUILT",    // a piecewise-linear law whose later event's criterion is met already
+    "SIM_STATE_NOT_PHYSICAL",       // a step that left every physical bound
+    "SIM_TOO_MANY_EVENTS_AT_ONCE",  // a cascade of events met at one instant
 };
 
 std::vector<std::filesystem::path> every_deck() {

@@ -92,6 +92,12 @@ inline constexpr MessageSpec no_transition{
     "in the phase of event {0} at t = {1} s event {2} occurred, but the flight's settings do not say which phase "
     "it starts there (FlightSettings::transitions)"};
 
+// {0} phase's event, {1} t (s), {2} what is not physical
+inline constexpr MessageSpec state_not_physical{
+    "SIM_STATE_NOT_PHYSICAL", Severity::error,
+    "the trajectory stopped in the phase of event {0} at t = {1} s: the state left every physical bound ({2}): "
+    "the step (DT) is too large for the forces, or the trajectory runs through the planet (add an ALTMIN)"};
+
 // {0} the limit, {1} t (s), {2} phase's event
 inline constexpr MessageSpec too_many_events_at_once{
     "SIM_TOO_MANY_EVENTS_AT_ONCE", Severity::error,
@@ -101,6 +107,7 @@ inline constexpr MessageSpec too_many_events_at_once{
 inline constexpr std::array all_messages{
     abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps, table_reads_forces,
     derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid, no_transition, too_many_events_at_once,
+    state_not_physical,
 };
 
 }  // namespace openpost::sim::messages
