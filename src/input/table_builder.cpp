@@ -121,6 +121,19 @@ std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& groups
           const Unit& unit = deck_unit(argument.dimension, units);
           spec.argument_units.push_back(math::ArgumentUnit{.si_per_unit = unit.to_si, .symbol = std::string(unit.symbol)});
         }
+    // Every element up to the last one given: X(99999) = 0.0, 10.0 alone left 99 998 unset
+    // (issue 24), read as a table of two breakpoints.
+    for (InputId axis : {kAxes[0], kAxes[1], kAxes[2], kValues})
+      if (const InputValue* v = g.values.find(axis))
+        for (std::size_t e = 0; e < v->elements.size(); ++e)
+          if (!v->elements[e]) {
+            report(out, make_diagnostic(msg::kTableElementsMissing, spec.name, input_spec(axis).name, e + 1,
+                                        v->elements.size()),
+                   v->loc, fmt::format("{} / {}", g.label, input_spec(axis).name),
+                   fmt::format("{}(1) to {}({}) all given", input_spec(axis).name, input_spec(axis).name,
+                               v->elements.size()));
+            break;
+          }
     for (InputId axis : kAxes)
       if (g.values.has(axis)) spec.breakpoints.push_back(reals(g.values, axis));
     spec.values = reals(g.values, kValues);

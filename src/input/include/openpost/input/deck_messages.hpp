@@ -85,6 +85,8 @@ inline constexpr MessageSpec kImpulseIspMissing{"IMPULSE_ISP_MISSING", S::error,
 inline constexpr MessageSpec kJettisonEventInvalid{
     "JETTISON_EVENT_INVALID", S::error,
     "JETPEV = {} at event {}: it must name an earlier event, with JETPRP = 'EVENT'"};
+inline constexpr MessageSpec kTableElementsMissing{"TABLE_ELEMENTS_MISSING", S::error,
+                                                  "table '{}': {}({}) is not given, but later elements up to {} are"};
 inline constexpr MessageSpec kAeroReferenceAreaMissing{"AERO_REFERENCE_AREA_MISSING", S::error,
                                                        "AERO = '{}' needs a reference area SREF > 0 ({})"};
 // ---- environment
@@ -133,7 +135,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kRangeEventMissing, kEpochMalformed, kEpochWithSunAngles, kTargetConflict, kTargetIncomplete,
     kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
     kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
-    kAeroReferenceAreaMissing, kJettisonTwice, kJettisonEventMissing, kJettisonEventInvalid,
+    kAeroReferenceAreaMissing, kTableElementsMissing, kJettisonTwice, kJettisonEventMissing, kJettisonEventInvalid,
     kImpulseGivenTwice, kImpulseIspMissing,
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent, kSearchBoundsCrossed, kSearchSegmentInequality, kSearchTargetNotInSegment,
