@@ -156,7 +156,8 @@ void Binder::bind_assignment(const Assignment& a, InputId id, BoundGroup& group)
       report(make_diagnostic(msg::kNotAnArray, spec.name), a.values[1 < a.values.size() ? 1 : 0].loc, key,
              "a single value");
     else
-      report(make_diagnostic(msg::kTooManyValues, count, spec.name, room, *start), a.loc, key,
+      // count stops at room + 1 (a repeat 3000000*0.1 is not expanded): "more than room".
+      report(make_diagnostic(msg::kTooManyValues, room, spec.name, room, *start), a.loc, key,
              fmt::format("at most {} values", room));
     return;
   }

@@ -147,7 +147,11 @@ std::vector<DeckTable> build_tables(const std::vector<const BoundGroup*>& groups
         spec.multiplier.variable = std::string(variable_info(*var).name);
       }
     }
-    if (g.was_assigned(kArgs) && g.was_assigned(kAxes[0]) && g.was_assigned(kValues))
+    // A table input the binder refused (F = 3000000*0.1: too many values) is reported there; the
+    // table is not checked again as if it had none ("0 values F", issue 24).
+    const bool refused = std::ranges::any_of(std::array{kArgs, kAxes[0], kValues},
+                                             [&](InputId id) { return g.was_assigned(id) && !g.values.has(id); });
+    if (g.was_assigned(kArgs) && g.was_assigned(kAxes[0]) && g.was_assigned(kValues) && !refused)
       math::check_table_spec(spec, spec.breakpoints.size(), out);
     tables.push_back(std::move(table));
   }

@@ -24,7 +24,7 @@ inline constexpr MessageSpec kInputInOtherGroup{"INPUT_IN_OTHER_GROUP", S::error
 inline constexpr MessageSpec kNotAnArray{"NOT_AN_ARRAY", S::error, "{} is a single value, not an array"};
 inline constexpr MessageSpec kSubscriptCount{"SUBSCRIPT_COUNT", S::error, "{} takes {} subscript(s), {} given"};
 inline constexpr MessageSpec kSubscriptOutOfRange{"SUBSCRIPT_OUT_OF_RANGE", S::error, "{} has no element {}"};
-inline constexpr MessageSpec kTooManyValues{"TOO_MANY_VALUES", S::error, "{} values given for {}, which has room for {} from element {}"};
+inline constexpr MessageSpec kTooManyValues{"TOO_MANY_VALUES", S::error, "more than {} values given for {}, which has room for {} from element {}"};
 inline constexpr MessageSpec kWrongType{"WRONG_TYPE", S::error, "{} wants {}, not {}"};
 inline constexpr MessageSpec kNotAnInteger{"NOT_AN_INTEGER", S::error, "{} wants a whole number, not {}"};
 inline constexpr MessageSpec kUnknownChoice{"UNKNOWN_CHOICE", S::error, "'{}' is not a value of {}"};
