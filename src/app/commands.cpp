@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <span>
 #include <string_view>
+#include <system_error>
 
 #include "console.hpp"
 #include "deck_summary.hpp"
@@ -62,6 +64,12 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
   if (!dir) {
     say(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
                deck_path);
+    return kExitUsage;
+  }
+  // A link to nothing (create_directories says only "File exists" of it; issue 24).
+  if (std::error_code ec; std::filesystem::is_symlink(*dir, ec) && !std::filesystem::exists(*dir, ec)) {
+    say(stderr, "openpost run: the output folder '{}' is a symbolic link to nothing: give a folder with -o\n",
+        dir->string());
     return kExitUsage;
   }
   const std::optional<CheckedDeck> checked = read_and_report(deck_path);

@@ -131,6 +131,10 @@ openpost_cli_test(check_errors_shown_bounded 2 "\\.\\.\\. and 199900 more not sh
 # Issue 24 defect 8: a state past any physical bound stops the flight with its cause (exit 4).
 openpost_cli_test(run_through_the_planet 4 "at t = 300 s: the state left every physical bound \\(its distance from the planet's centre is [0-9.]+ m, less than half the polar radius\\)"
   run ${run_decks}/through_the_planet.deck -o ${run_dir}/through_the_planet)
+# Issue 24 defect 12: an output folder that is a symbolic link to nothing says so (exit 1).
+file(CREATE_LINK ${CMAKE_CURRENT_BINARY_DIR}/no_such_target ${CMAKE_CURRENT_BINARY_DIR}/dangling_output SYMBOLIC)
+openpost_cli_test(run_output_dangling_link 1 "the output folder '.*dangling_output' is a symbolic link to nothing"
+  run ${run_decks}/abort_altmin.deck -o ${CMAKE_CURRENT_BINARY_DIR}/dangling_output)
 openpost_cli_test(run_abort 4 "trajectory aborted: ALTMIN = 100 m reached \\(ALTITO = [0-9.]+ m\\)"
   run ${run_decks}/abort_altmin.deck -o ${run_dir}/abort)
 # A message speaks the deck's units: ALTMIN = 300 ft in an ENGLISH deck (issue 18: it said -1524 for -5000 ft).
