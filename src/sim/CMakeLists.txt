@@ -9,5 +9,6 @@ openpost_add_domain(sim
     phase_stepper.cpp
     # the propagation loop: phases, events, pseudo-aborts (manual Section VI)
     flight.cpp
+    flight_parts.cpp
   DEPENDS core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics
   LIBS fmt::fmt)

@@ -12,7 +12,6 @@
 
 #include "event_vehicle.hpp"
 #include "first_phase_setup.hpp"
-#include "openpost/dynamics/clamp_counts.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
 #include "openpost/events/crossing.hpp"
@@ -21,13 +20,12 @@
 #include "openpost/events/locate_failure.hpp"
 #include "openpost/integrators/kepler_step.hpp"
 #include "openpost/sim/messages.hpp"
+#include "flight_parts.hpp"
 #include "phase_stepper.hpp"
 #include "steering_start.hpp"
 
 namespace openpost::sim {
 namespace detail {
-
-using integrators::DerivativeStatus;
 
 // Faster than any body's escape speed (the Sun's is 618 km/s): no trajectory flies so (physical()).
 constexpr double kMaxPhysicalSpeed_m_s = 1.0e6;
@@ -37,44 +35,6 @@ constexpr std::size_t kMaxEventsAtOneInstant = 10'000;
 
 // Two times closer than this are the same instant (print times against event times).
 constexpr double kSameTime_s = 1e-9;
-
-// The derivative as the integrators see it: a table asked outside its range under
-// OUTSIDE = 'ERROR' stops the step with the table's own message.
-struct PhaseSystem {
-  const dynamics::FlightModel* model;
-  VariableValues* scratch;
-  std::optional<Diagnostic>* error;
-  std::size_t* evaluations;
-  DerivativeStatus operator()(double t, std::span<const double> x, std::span<double> dxdt) const {
-    ++*evaluations;
-    try {
-      dynamics::evaluate_derivative(*model, t, x, dxdt, *scratch);
-      return DerivativeStatus::ok;
-    } catch (const DiagnosticError& e) {
-      *error = e.diagnostic();
-      return DerivativeStatus::fatal;
-    }
-  }
-};
-
-// A pseudo-abort (manual p. VI-1): MAXTIM, ALTMAX, ALTMIN, watched like an event.
-struct AbortLimit {
-  PseudoAbort kind;
-  std::string_view input;
-  VariableId variable;
-  double limit;
-  events::CrossingDirection direction;
-};
-
-// What is watched inside a step: an event of the schedule or an abort limit.
-struct Watch {
-  VariableId variable;
-  double target;
-  double tolerance;
-  events::CrossingDirection direction;
-  std::optional<std::size_t> event;  // index into the schedule; empty for an abort limit
-  std::size_t abort = 0;             // index into the abort limits
-};
 
 using messages::number_text;
 
@@ -550,18 +510,9 @@ class Flight {
     return false;
   }
 
-  // The look-ups the phase in force clamped while it was flown (OUTSIDE = 'CLAMP', ATMOUT),
-  // into clamp_counts_: its tables are its own (a phase's models are copied when it starts), its
-  // atmosphere is shared with the settings' phase, so only what it counted since the phase began.
+  // The look-ups the phase in force clamped while it was flown (OUTSIDE = 'CLAMP', ATMOUT).
   void take_clamp_counts() {
-    math::TableClampCounts phase;
-    dynamics::add_clamp_counts(setup_->model, phase);
-    for (const math::TableClampCount& c : phase) {
-      std::uint64_t before = 0;
-      for (const math::TableClampCount& b : atmosphere_clamps_at_start_)
-        if (b.table == c.table) before = b.count;
-      math::add_clamp_count(clamp_counts_, c.table, c.count - std::min(before, c.count));
-    }
+    add_flown_clamp_counts(setup_->model, atmosphere_clamps_at_start_, clamp_counts_);
   }
 
   void keep_checkpoint(const std::vector<std::size_t>& indices);
