@@ -1,5 +1,7 @@
 #include "openpost/core/units.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
 
@@ -116,5 +118,11 @@ std::optional<double> convert(double value, const Unit& from, const Unit& to) {
 }
 
 std::string_view dimension_name(Dimension dimension) { return row_of(dimension).name; }
+
+std::string quantity_text(double value_si, Dimension dimension, UnitSystem system) {
+  const std::string_view symbol = deck_unit(dimension, system).symbol;
+  const double value = from_si(value_si, dimension, system);
+  return symbol.empty() ? fmt::format("{}", value) : fmt::format("{} {}", value, symbol);
+}
 
 }  // namespace openpost

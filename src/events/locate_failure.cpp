@@ -10,28 +10,18 @@
 
 namespace openpost::events {
 
-namespace {
-
-std::string with_unit(double value_si, Dimension dimension, UnitSystem units) {
-  const std::string_view symbol = deck_unit(dimension, units).symbol;
-  const double value = from_si(value_si, dimension, units);
-  return symbol.empty() ? fmt::format("{}", value) : fmt::format("{} {}", value, symbol);
-}
-
-}  // namespace
-
 Diagnostic locate_failure_diagnostic(const LocateResult& result, const EventSpec& event, double target,
                                      double phase_event_number, UnitSystem units) {
   const VariableInfo& criterion = variable_info(event.criterion);
-  const std::string value = with_unit(target, criterion.dimension, units);
+  const std::string value = quantity_text(target, criterion.dimension, units);
   Diagnostic d =
       result.status == LocateStatus::not_finite
           ? make_diagnostic(messages::event_criterion_not_finite, event.number, criterion.name, value,
                             phase_event_number, result.t)
           : make_diagnostic(messages::event_not_located, event.number, criterion.name, value, phase_event_number,
                             result.t, result.evaluations,
-                            with_unit(std::abs(result.g), criterion.dimension, units),
-                            with_unit(event.tolerance, criterion.dimension, units));
+                            quantity_text(std::abs(result.g), criterion.dimension, units),
+                            quantity_text(event.tolerance, criterion.dimension, units));
   d.loc = event.loc;
   d.key_path = fmt::format("$GENDAT (event {}) / CRITR", event.number);
   return d;

@@ -124,8 +124,8 @@ class Builder {
     if (const std::optional<double> upper = inputs_.real(input::input_id("GAMAX"), j + 1)) c.upper = *upper;
     if (!(c.lower < c.upper))
       invalid(fmt::format("its bounds GAMIN({0}) and GAMAX({0}) leave no room (lower {1}, upper {2})", j + 1,
-                          messages::quantity_text(c.lower, variable_info(v).dimension, deck_.units),
-                          messages::quantity_text(c.upper, variable_info(v).dimension, deck_.units)));
+                          quantity_text(c.lower, variable_info(v).dimension, deck_.units),
+                          quantity_text(c.upper, variable_info(v).dimension, deck_.units)));
     return c;
   }
 

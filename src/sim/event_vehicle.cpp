@@ -58,8 +58,8 @@ MassChange apply_event_mass(const MassEvent& mass, const EventSettings& event, c
   if (!(weight_after_N >= 0.0))
     impossible(event, before[variable_id("TIME")],
                fmt::format("it leaves a weight of {} (before it: {})",
-                           messages::quantity_text(weight_after_N, Dimension::force, units),
-                           messages::quantity_text(weight_before_N, Dimension::force, units)));
+                           quantity_text(weight_after_N, Dimension::force, units),
+                           quantity_text(weight_before_N, Dimension::force, units)));
   x[dynamics::kMassIndex] = weight_after_N / kStandardGravity_m_s2;
   double& consumed_N = x[dynamics::kPropellantConsumedIndex];
   if (mass.consumed_start_N) consumed_N = *mass.consumed_start_N;
@@ -75,8 +75,8 @@ ImpulseChange apply_event_impulse(const EventSettings& event, const dynamics::Fl
   if (spec.propellant_N && !(*spec.propellant_N < weight_N))
     impossible(event, t,
                fmt::format("the impulse burns WPDELV = {} of a vehicle of {}",
-                           messages::quantity_text(*spec.propellant_N, Dimension::force, units),
-                           messages::quantity_text(weight_N, Dimension::force, units)));
+                           quantity_text(*spec.propellant_N, Dimension::force, units),
+                           quantity_text(weight_N, Dimension::force, units)));
   const dynamics::ImpulseResult result = dynamics::apply_impulse(model, t, x, spec);
   return ImpulseChange{.delta_v_m_s = result.delta_v_m_s, .propellant_N = result.propellant_N};
 }

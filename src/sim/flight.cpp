@@ -246,9 +246,9 @@ class Flight {
     if (radius >= inner && speed <= kMaxPhysicalSpeed_m_s) return true;
     const std::string why = radius < inner
                                 ? fmt::format("its distance from the planet's centre is {}, less than half the polar radius",
-                                              messages::quantity_text(radius, Dimension::length, settings_->units))
+                                              quantity_text(radius, Dimension::length, settings_->units))
                                 : fmt::format("its inertial speed is {}, more than 1000 km/s",
-                                              messages::quantity_text(speed, Dimension::speed, settings_->units));
+                                              quantity_text(speed, Dimension::speed, settings_->units));
     return fail(make_diagnostic(messages::state_not_physical, number_text(setup_->event_number), t, why));
   }
 
@@ -496,9 +496,9 @@ class Flight {
     result_.abort = limit.kind;
     const Dimension dimension = variable_info(limit.variable).dimension;
     result_.reason = fmt::format("{} = {} reached ({} = {}) at t = {} s in the phase of event {}", limit.input,
-                                 messages::quantity_text(limit.limit, dimension, settings_->units),
+                                 quantity_text(limit.limit, dimension, settings_->units),
                                  variable_info(limit.variable).name,
-                                 messages::quantity_text(values_[limit.variable], dimension, settings_->units), t_,
+                                 quantity_text(values_[limit.variable], dimension, settings_->units), t_,
                                  number_text(setup_->event_number));
     return false;
   }

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace openpost {
@@ -66,6 +67,10 @@ inline constexpr double kBtuIT_J = 1055.05585262;  // International Table BTU
 // Deck value to SI, and SI back to the deck's units.
 [[nodiscard]] double to_si(double value, Dimension dimension, UnitSystem system);
 [[nodiscard]] double from_si(double value_si, Dimension dimension, UnitSystem system);
+
+// A value in the deck's unit, for messages: "-5000 ft", "1000 lbf", "0.5" (the shortest text
+// that reads back).
+[[nodiscard]] std::string quantity_text(double value_si, Dimension dimension, UnitSystem system);
 
 // Every named unit the program knows (the deck units of both systems and the extras).
 [[nodiscard]] std::span<const Unit> known_units();

@@ -8,19 +8,11 @@
 #include <fmt/format.h>
 
 #include "openpost/core/diagnostic.hpp"
-#include "openpost/core/units.hpp"
 
 namespace openpost::sim::messages {
 
 // An event number or a limit as the messages show it: the shortest text that reads back (100, 2.5).
 [[nodiscard]] inline std::string number_text(double value) { return fmt::format("{}", value); }
-
-// A value in the deck's unit, for messages: "-5000 ft", "1000 lbf", "0.5".
-[[nodiscard]] inline std::string quantity_text(double value_si, Dimension dimension, UnitSystem units) {
-  const std::string_view symbol = deck_unit(dimension, units).symbol;
-  const double value = from_si(value_si, dimension, units);
-  return symbol.empty() ? fmt::format("{}", value) : fmt::format("{} {}", value, symbol);
-}
 
 // The text of the first error among `problems`, for a message that quotes its cause.
 [[nodiscard]] inline std::string first_error_text(const Diagnostics& problems) {
