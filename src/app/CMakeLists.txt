@@ -4,6 +4,7 @@ add_executable(openpost
   main.cpp
   commands.cpp
   deck_summary.cpp
+  interrupt.cpp
   run_trajectory.cpp
   run_search.cpp)
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,11 +11,13 @@
 
 #include "console.hpp"
 #include "deck_summary.hpp"
+#include "interrupt.hpp"
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/core/nearest_name.hpp"
 #include "openpost/core/text.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_reader.hpp"
+#include "openpost/output/output_folder.hpp"
 #include "openpost/scenario/flight_settings.hpp"
 #include "run_search.hpp"
 #include "run_trajectory.hpp"
@@ -66,19 +68,28 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
                deck_path);
     return kExitUsage;
   }
-  // A link to nothing (create_directories says only "File exists" of it; issue 24).
-  if (std::error_code ec; std::filesystem::is_symlink(*dir, ec) && !std::filesystem::exists(*dir, ec)) {
-    say(stderr, "openpost run: the output folder '{}' is a symbolic link to nothing: give a folder with -o\n",
-        dir->string());
-    return kExitUsage;
-  }
+  const InterruptWatch interrupts;
   const std::optional<CheckedDeck> checked = read_and_report(deck_path);
   if (!checked) return kExitDeckError;
+  std::optional<output::OutputFolder> folder;
   try {
-    return checked->deck.search ? run_search(checked->deck, *dir, threads)
-                                : run_trajectory(checked->deck, checked->flight, *dir);
+    folder.emplace(*dir);
+  } catch (const output::OutputFolderRefused& e) {
+    say(stderr, "openpost run: {}\n", e.what());
+    return kExitUsage;
+  } catch (const std::exception& e) {
+    say(stderr, "openpost run: the output folder cannot be written: {}\n", e.what());
+    return kExitOutputFailed;
+  }
+  try {
+    const int status = checked->deck.search ? run_search(checked->deck, *folder, threads, interrupts.token())
+                                            : run_trajectory(checked->deck, checked->flight, *folder, interrupts.token());
+    folder->publish();
+    say("outputs in {}\n", dir->string());
+    return status == kExitInterrupted ? kExitInterrupted + interrupts.signal() : status;
   } catch (const std::exception& e) {  // an output that cannot be written, or a bug
-    say(stderr, "openpost run: the outputs could not be written: {}\n", e.what());
+    say(stderr, "openpost run: the outputs could not be written, and the folder's previous outputs are kept: {}\n",
+        e.what());
     return kExitOutputFailed;
   }
 }

@@ -15,6 +15,9 @@ enum ExitStatus : int {
   kExitNotConverged = 3,
   kExitAborted = 4,
   kExitOutputFailed = 5,   // the outputs could not be written, or an internal error (not a DECK.md status)
+  // SIGINT or SIGTERM stopped the run (interrupt.hpp): the process exits with 128 + the signal
+  // (130, 143), the shell's convention; the outputs so far are published, status "interrupted".
+  kExitInterrupted = 128,
 };
 
 // The most threads `-j` may ask for (more than any machine this runs on has cores; OpenMP's own

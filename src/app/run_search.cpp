@@ -2,9 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdio>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -17,6 +21,8 @@
 #include "openpost/optimize/trajectory_model.hpp"
 #include "openpost/output/atomic_file.hpp"
 #include "openpost/output/iterations_csv.hpp"
+#include "openpost/output/output_folder.hpp"
+#include "openpost/output/run_summary.hpp"
 #include "openpost/scenario/flight_settings.hpp"
 #include "openpost/sim/messages.hpp"
 #include "commands.hpp"
@@ -114,6 +120,53 @@ std::string column_header(const SearchColumn& c, UnitSystem units) {
   return unit.empty() ? fmt::format("{}@{}", c.name, c.event) : fmt::format("{}@{}[{}]", c.name, c.event, unit);
 }
 
+// Where a search is while its trajectories fly, every few seconds (standard error): a long
+// trajectory, or many, between iteration lines. Its flights report from several threads.
+class SearchProgress {
+ public:
+  [[nodiscard]] sim::FlightOptions flight_options(const std::stop_token& stop) {
+    sim::FlightOptions options;
+    options.stop = stop;
+    options.progress = [this](double time_s, double phase_event) {
+      const std::scoped_lock lock(mutex_);
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_report_ < std::chrono::seconds(2)) return;
+      last_report_ = now;
+      const long done = iterations_done_.load();
+      say(stderr, "  ... {}: a trajectory at t = {:.3f} s, in the phase of event {}\n",
+          done < 0 ? std::string("the starting point") : fmt::format("iteration {}", done + 1), time_s, phase_event);
+    };
+    return options;
+  }
+  void iteration_done(std::size_t iteration) { iterations_done_ = static_cast<long>(iteration); }
+
+ private:
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
+  std::atomic<long> iterations_done_{-1};  // the last iteration reported (0: the starting point); -1: none
+};
+
+// summary.json of a search stopped by SIGINT or SIGTERM: its last iterate, whose trajectory is not flown.
+void write_interrupted_summary(const input::Deck& deck, const input::SearchDefinition& definition,
+                               const optimize::SearchResult& result, const output::OutputFolder& folder) {
+  output::RunSummary summary;
+  summary.status = output::RunStatus::interrupted;
+  summary.reason = fmt::format("the search was {}; the last iterate's trajectory was not flown", result.reason);
+  summary.deck = deck.path;
+  summary.units = deck.units;
+  output::SearchRecord record;
+  record.method = definition.method;
+  record.interrupted = true;
+  record.iterations = static_cast<int>(result.iterations);
+  record.trajectories = static_cast<int>(result.evaluations);
+  for (std::size_t i = 0; i < definition.independents.size() && i < result.u.size(); ++i) {
+    const input::SearchIndependent& v = definition.independents[i];
+    record.independents.push_back({.input = v.name, .event = v.event, .value_si = result.u[i], .dimension = v.dimension});
+  }
+  summary.search = std::move(record);
+  output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
+}
+
 optimize::SearchSettings settings_of(const input::SearchDefinition& d) {
   optimize::SearchSettings s;
   s.max_iterations = d.max_iterations;
@@ -127,11 +180,14 @@ optimize::SearchSettings settings_of(const input::SearchDefinition& d) {
 
 }  // namespace
 
-int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, std::size_t threads) {
+int run_search(const input::Deck& deck, const output::OutputFolder& folder, std::size_t threads,
+               const std::stop_token& stop) {
   const input::SearchDefinition definition = input::search_definition(deck);
   const std::optional<optimize::SearchMethod> method = optimize::search_method(definition.method);
   if (!method) throw std::logic_error("SRCHM '" + definition.method + "' passed the deck check but has no method");
-  const optimize::TrajectoryModel trajectories(deck, definition);
+  SearchProgress progress;
+  const optimize::TrajectoryModel trajectories(deck, definition, optimize::PerturbedFlights::resumed,
+                                               progress.flight_options(stop));
   const optimize::ProblemSpec full_spec = optimize::problem_spec(definition);
   std::optional<optimize::DecomposedModel> decomposed;
   if (definition.decomposed()) decomposed.emplace(trajectories, full_spec, partition_of(definition), threads);
@@ -149,10 +205,14 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
                  ? fmt::format(", {} {}", spec.sense == optimize::Sense::maximize ? "maximize" : "minimize", *spec.cost)
                  : std::string(", targeting"),
              header);
-  std::vector<output::IterationRecord> iterations;
+  std::vector<std::string> headers;
+  for (const SearchColumn& c : columns) headers.push_back(column_header(c, deck.units));
+  output::IterationsCsv iterations(folder.staged("iterations.csv"), headers);
   optimize::SearchSettings settings = settings_of(definition);
   settings.threads = threads;
+  settings.stop = stop;
   settings.on_iteration = [&](const optimize::IterationReport& r) {
+    progress.iteration_done(r.iteration);
     say("{}\n", iteration_line(r, columns, deck.units));
     std::fflush(stdout);
     output::IterationRecord record{.iteration = static_cast<int>(r.iteration),
@@ -166,16 +226,17 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
                                    .independents = {}};
     for (std::size_t i = 0; i < r.u.size(); ++i)
       record.independents.push_back(from_si(r.u[i], columns[i].dimension, deck.units));
-    iterations.push_back(std::move(record));
+    iterations.add(record);
   };
   const optimize::SearchResult result = optimize::solve(*method, model, spec, settings);
   say("search {}: {} ({} iterations, {} trajectories); constraint error {:.4g} tolerances\n",
              result.converged ? "converged" : "did not converge", result.reason, result.iterations, result.evaluations,
              result.constraint_error);
-  std::vector<std::string> headers;
-  for (const SearchColumn& c : columns) headers.push_back(column_header(c, deck.units));
-  std::filesystem::create_directories(out_dir);
-  output::write_file_atomically(out_dir / "iterations.csv", output::iterations_csv(iterations, headers));
+  iterations.commit();
+  if (result.interrupted) {
+    write_interrupted_summary(deck, definition, result, folder);
+    return kExitInterrupted;
+  }
   // A decomposition's answer is the full problem's point behind the final master point.
   const bool solved = decomposed && decomposed->solved(result.final_values);
   const std::vector<double> u = solved ? decomposed->full_variables(result.final_values)
@@ -198,7 +259,7 @@ int run_search(const input::Deck& deck, const std::filesystem::path& out_dir, st
     say(stderr, "the final trajectory cannot be set up: {}\n", sim::messages::first_error_text(problems));
     return kExitAborted;
   }
-  return run_trajectory(final_deck, *flight, out_dir, search_record(definition, result, u, values, targets));
+  return run_trajectory(final_deck, *flight, folder, stop, search_record(definition, result, u, values, targets));
 }
 
 }  // namespace openpost::app

@@ -10,6 +10,7 @@
 #include <optional>
 #include <vector>
 
+#include "commands.hpp"
 #include "console.hpp"
 #include "openpost/atmosphere/factory.hpp"
 #include "openpost/core/units.hpp"
@@ -80,7 +81,9 @@ void print_event_table(const sim::FlightResult& result, const std::vector<output
 output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& result,
                               const std::vector<output::Column>& columns) {
   output::RunSummary summary;
-  summary.status = result.end == sim::FlightEnd::final_event ? output::RunStatus::done : output::RunStatus::aborted;
+  summary.status = result.end == sim::FlightEnd::final_event   ? output::RunStatus::done
+                   : result.end == sim::FlightEnd::interrupted ? output::RunStatus::interrupted
+                                                               : output::RunStatus::aborted;
   summary.reason = result.failure ? fmt::format("{}: {}", result.failure->id, result.reason) : result.reason;
   summary.deck = deck.path;
   summary.units = deck.units;
@@ -103,14 +106,14 @@ std::optional<std::filesystem::path> default_output_dir(const std::filesystem::p
   return dir;
 }
 
-int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const std::filesystem::path& out_dir,
-                   const std::optional<output::SearchRecord>& search) {
+int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const output::OutputFolder& folder,
+                   const std::stop_token& stop, const std::optional<output::SearchRecord>& search) {
   std::vector<output::Column> columns;
   for (VariableId v : printed_variables(deck)) columns.push_back(column_of(deck, v));
-  std::filesystem::create_directories(out_dir);
-  CsvRows rows(out_dir / "trajectory.csv", columns, deck.units);
+  CsvRows rows(folder.staged("trajectory.csv"), columns, deck.units);
   // On a long run, where the trajectory is, every few seconds (standard error).
   sim::FlightOptions options;
+  options.stop = stop;
   auto last_report = std::chrono::steady_clock::now();
   options.progress = [&](double time_s, double phase_event) {
     const auto now = std::chrono::steady_clock::now();
@@ -122,9 +125,10 @@ int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, c
   rows.commit();
   output::RunSummary summary = summary_of(deck, result, columns);
   summary.search = search;
+  if (search && search->interrupted) summary.status = output::RunStatus::interrupted;
   if (search && !search->converged && summary.status == output::RunStatus::done)
     summary.status = output::RunStatus::not_converged;
-  output::write_file_atomically(out_dir / "summary.json", output::summary_json(summary));
+  output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
 
   print_event_table(result, columns, deck.units);
   // Data used outside its range (STYLE.md P9): each table and atmosphere floor that clamped, once.
@@ -134,11 +138,13 @@ int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, c
                is_atmosphere_name(c.table) ? "ATMOUT = 'CLAMP'" : "OUTSIDE = 'CLAMP'",
                search ? ": the search's result used clamped data" : "");
   const bool done = result.end == sim::FlightEnd::final_event;
-  say(done ? stdout : stderr, "{}{}\n", done ? "" : "trajectory aborted: ", result.reason);
-  say("{} steps ({} more while locating events); outputs in {}\n", result.steps, result.trial_steps,
-             out_dir.string());
-  if (!done) return 4;
-  return search && !search->converged ? 3 : 0;
+  const bool interrupted = result.end == sim::FlightEnd::interrupted;
+  say(done ? stdout : stderr, "{}{}\n", done || interrupted ? "" : "trajectory aborted: ", result.reason);
+  say("{} steps ({} more while locating events)\n", result.steps, result.trial_steps);
+  if (interrupted) return kExitInterrupted;
+  if (!done) return kExitAborted;
+  if (search && search->interrupted) return kExitInterrupted;
+  return search && !search->converged ? kExitNotConverged : kExitDone;
 }
 
 }  // namespace openpost::app

@@ -1,8 +1,13 @@
 #include "openpost/optimize/search.hpp"
 
+#include <fmt/format.h>
+
+#include <optional>
+
 #include "openpost/optimize/penalty.hpp"
 #include "openpost/optimize/pga.hpp"
 #include "openpost/optimize/slsqp.hpp"
+#include "openpost/optimize/weighted_problem.hpp"
 
 namespace openpost::optimize {
 
@@ -28,7 +33,9 @@ std::string_view method_description(SearchMethod method) {
   return "";
 }
 
-SearchResult solve(SearchMethod method, const Model& model, const ProblemSpec& spec, const SearchSettings& settings) {
+namespace {
+
+SearchResult solve_by(SearchMethod method, const Model& model, const ProblemSpec& spec, const SearchSettings& settings) {
   switch (method) {
     case SearchMethod::pga: return solve_pga(model, spec, settings);
     case SearchMethod::target: return solve_targeting(model, spec, settings);
@@ -39,6 +46,36 @@ SearchResult solve(SearchMethod method, const Model& model, const ProblemSpec& s
     case SearchMethod::slsqp: return solve_slsqp(model, spec, settings);
   }
   return {};
+}
+
+}  // namespace
+
+SearchResult solve(SearchMethod method, const Model& model, const ProblemSpec& spec, const SearchSettings& settings) {
+  // The last iterate reported, for a search that is interrupted.
+  std::optional<IterationReport> last;
+  SearchSettings observed = settings;
+  observed.on_iteration = [&](const IterationReport& r) {
+    last = r;
+    if (settings.on_iteration) settings.on_iteration(r);
+  };
+  try {
+    return solve_by(method, model, spec, observed);
+  } catch (const SearchInterrupted&) {
+    SearchResult result;
+    result.interrupted = true;
+    result.reason = last ? fmt::format("interrupted after iteration {}", last->iteration) : "interrupted before the first iteration";
+    if (last) {
+      result.u = last->u;
+      result.iterations = last->iteration;
+      result.evaluations = last->evaluations;
+      result.weighted_cost = last->weighted_cost;
+      result.constraint_error = last->constraint_error;
+    } else {
+      for (const IndependentVariable& v : spec.variables) result.u.push_back(v.start);
+    }
+    result.final_values.failure = "the search was interrupted";
+    return result;
+  }
 }
 
 }  // namespace openpost::optimize

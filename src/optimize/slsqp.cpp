@@ -103,7 +103,7 @@ std::string result_text(nlopt::result r) {
 }  // namespace
 
 SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const SearchSettings& settings) {
-  const WeightedProblem problem(model, spec);
+  const WeightedProblem problem(model, spec, settings.stop);
   const Scaling& scaling = problem.scaling();
   const auto n = static_cast<unsigned>(problem.variable_count());
   nlopt::opt opt(nlopt::LD_SLSQP, n);
@@ -145,6 +145,8 @@ SearchResult solve_slsqp(const Model& model, const ProblemSpec& spec, const Sear
   } catch (const std::exception& e) {
     result.reason = fmt::format("SLSQP stopped: {}", e.what());
   }
+  // NLopt turns the callbacks' SearchInterrupted into a failure of its own.
+  if (settings.stop.stop_requested()) throw SearchInterrupted();
   const WeightedPoint final_point = problem.evaluate(w);
   result.u = scaling.physical_variables(w);
   result.final_values = final_point.raw;

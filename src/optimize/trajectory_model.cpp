@@ -58,12 +58,14 @@ ConstraintKind kind_of(int type) {
 
 }  // namespace
 
-TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition, PerturbedFlights perturbed)
-    : deck_(deck), definition_(std::move(definition)), perturbed_(perturbed) {
+TrajectoryModel::TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition, PerturbedFlights perturbed,
+                                 sim::FlightOptions flights)
+    : deck_(deck), definition_(std::move(definition)), perturbed_(perturbed), flights_(std::move(flights)) {
   std::optional<std::string> failure;
   const std::shared_ptr<const sim::FlightSettings> settings = settings_of(deck_, failure);
-  const sim::FlightResult nominal = settings ? sim::fly(*settings, nullptr) : sim::FlightResult{};
-  max_steps_per_phase_ = std::max<std::size_t>(10'000, 10 * (nominal.steps + nominal.trial_steps));
+  flights_.checkpoints = nullptr;
+  const sim::FlightResult nominal = settings ? sim::fly(*settings, nullptr, flights_) : sim::FlightResult{};
+  flights_.max_steps_per_phase = std::max<std::size_t>(10'000, 10 * (nominal.steps + nominal.trial_steps));
 }
 
 input::Deck TrajectoryModel::deck_at(std::span<const double> u) const {
@@ -76,8 +78,7 @@ input::Deck TrajectoryModel::deck_at(std::span<const double> u) const {
 }
 
 Evaluation TrajectoryModel::evaluate(std::span<const double> u) const {
-  sim::FlightOptions options;
-  options.max_steps_per_phase = max_steps_per_phase_;
+  sim::FlightOptions options = flights_;
   auto deck = std::make_shared<const input::Deck>(deck_at(u));
   Evaluation e;
   std::shared_ptr<const sim::FlightSettings> settings = settings_of(*deck, e.failure);
@@ -102,8 +103,7 @@ Evaluation TrajectoryModel::evaluate_near(std::span<const double> u, std::size_t
   const sim::FlightCheckpoint* from = memo && memo->settings->same_structure(*settings)
                                           ? scenario::resume_point(memo->checkpoints, *memo->deck, v.event, v.input)
                                           : nullptr;
-  sim::FlightOptions options;
-  options.max_steps_per_phase = max_steps_per_phase_;
+  const sim::FlightOptions& options = flights_;
   const sim::FlightResult result =
       from ? sim::resume(*from, *settings, nullptr, options) : sim::fly(*settings, nullptr, options);
   e = evaluation_of(result);
@@ -119,6 +119,10 @@ Evaluation TrajectoryModel::evaluation_of(const sim::FlightResult& result) const
   }
   if (result.end == sim::FlightEnd::aborted) {
     e.failure = fmt::format("the trajectory was aborted: {}", result.reason);
+    return e;
+  }
+  if (result.end == sim::FlightEnd::interrupted) {
+    e.failure = fmt::format("the trajectory was {}", result.reason);
     return e;
   }
   std::optional<std::string> failure;

@@ -9,7 +9,8 @@
 
 namespace openpost::optimize {
 
-WeightedProblem::WeightedProblem(const Model& model, const ProblemSpec& spec) : model_(model), scaling_(spec) {}
+WeightedProblem::WeightedProblem(const Model& model, const ProblemSpec& spec, std::stop_token stop)
+    : model_(model), scaling_(spec), stop_(std::move(stop)) {}
 
 std::vector<double> WeightedProblem::start() const {
   std::vector<double> u;
@@ -31,6 +32,7 @@ WeightedPoint WeightedProblem::weighed(std::span<const double> w, Evaluation raw
   p.w.assign(w.begin(), w.end());
   evaluations_ += raw.evaluations;
   work_ += raw.work;
+  if (stop_.stop_requested()) throw SearchInterrupted();
   p.raw = std::move(raw);
   if (p.raw.failure) return p;
   if (p.raw.constraint_values.size() != constraint_count()) {
@@ -50,6 +52,7 @@ Sensitivities WeightedProblem::sensitivities(const WeightedPoint& at, Difference
           model_.derivatives(scaling_.physical_variables(at.w), at.raw, scheme, threads)) {
     evaluations_ += own->evaluations;
     work_ += own->work;
+    if (stop_.stop_requested()) throw SearchInterrupted();
     return weighed(*own);
   }
   return differenced(at, scheme, threads);
@@ -101,6 +104,7 @@ Sensitivities WeightedProblem::differenced(const WeightedPoint& at, DifferenceSc
       trials[trial].raw.failure = e.what();
     }
   }
+  if (stop_.stop_requested()) throw SearchInterrupted();
   Sensitivities s;
   s.cost_gradient = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(n));
   s.jacobian = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m), static_cast<Eigen::Index>(n));

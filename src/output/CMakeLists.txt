@@ -5,5 +5,6 @@ openpost_add_domain(output
     trajectory_csv.cpp
     run_summary.cpp
     iterations_csv.cpp
+    output_folder.cpp
   DEPENDS core math
   LIBS nlohmann_json::nlohmann_json fmt::fmt)

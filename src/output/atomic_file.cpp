@@ -32,6 +32,8 @@ AtomicFile::~AtomicFile() {
 
 void AtomicFile::write(std::string_view text) { out_.write(text.data(), static_cast<std::streamsize>(text.size())); }
 
+void AtomicFile::flush() { out_.flush(); }
+
 void AtomicFile::commit() {
   out_.flush();
   const bool written = static_cast<bool>(out_);

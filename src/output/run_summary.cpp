@@ -15,6 +15,7 @@ std::string_view status_word(RunStatus s) {
     case RunStatus::done: return "done";
     case RunStatus::not_converged: return "not_converged";
     case RunStatus::aborted: return "aborted";
+    case RunStatus::interrupted: return "interrupted";
   }
   return "done";
 }
@@ -31,6 +32,7 @@ ordered_json search_json(const SearchRecord& s, UnitSystem units) {
   ordered_json out;
   out["method"] = s.method;
   out["converged"] = s.converged;
+  if (s.interrupted) out["interrupted"] = true;
   out["iterations"] = s.iterations;
   out["trajectories_flown"] = s.trajectories;
   if (s.cost_si) {

@@ -118,6 +118,7 @@ class Flight {
   // it brackets located inside it. False when the trajectory has ended.
   bool step() {
     if (schedule_->finished()) return false;
+    if (options_.stop.stop_requested()) return interrupt();
     if (++phase_steps_ > options_.max_steps_per_phase)
       return fail(make_diagnostic(messages::too_many_steps, number_text(setup_->event_number), t_,
                                   options_.max_steps_per_phase));
@@ -500,6 +501,14 @@ class Flight {
                                  variable_info(limit.variable).name,
                                  quantity_text(values_[limit.variable], dimension, settings_->units), t_,
                                  number_text(setup_->event_number));
+    return false;
+  }
+
+  bool interrupt() {
+    dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
+    if (observer_) observer_->row(values_, std::nullopt);
+    result_.end = FlightEnd::interrupted;
+    result_.reason = fmt::format("interrupted at t = {} s in the phase of event {}", t_, number_text(setup_->event_number));
     return false;
   }
 

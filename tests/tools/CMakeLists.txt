@@ -119,7 +119,7 @@ add_test(NAME app.run_search_into_closed_pipe
 openpost_cli_test(check_folder_as_deck 2 "cannot open the deck: it is a folder, not a file" check ${run_decks})
 # Issue 24 defect 12: outputs that cannot be written have their own exit status, 5 (they shared
 # 4, "aborted", with the trajectory): here the folder would lie under a file.
-openpost_cli_test(run_output_not_writable 5 "openpost run: the outputs could not be written: "
+openpost_cli_test(run_output_not_writable 5 "openpost run: the output folder cannot be written: "
   run ${run_decks}/abort_altmin.deck -o ${run_decks}/abort_altmin.deck/outputs)
 # Issue 24 defect 5: bounded resources from tiny or endless decks: a stream that never ends is
 # refused at 16 MiB, and a line of 200 000 commas prints 100 of its errors and the count.
@@ -163,3 +163,14 @@ openpost_cli_test(unknown_option_is_a_usage_error 1 "--frobnicate" check --frobn
 add_test(NAME docs.up_to_date
   COMMAND ${CMAKE_COMMAND} -DDOCGEN=$<TARGET_FILE:openpost_docgen> -DSOURCE_DOCS=${PROJECT_SOURCE_DIR}/docs
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/generated_docs -P ${PROJECT_SOURCE_DIR}/tools/check_docs.cmake)
+# Issue 24 defects 2 and 11: an interrupted run (SIGINT, SIGTERM) publishes what it has with status
+# "interrupted" and exits 128 + the signal; runs killed at random instants, two runs into one
+# folder and a full disk leave the output folder with one run's whole set, never a mix
+# (tests/tools/run_faults.sh; the unit tests in tests/unit/output/output_folder_test.cpp kill at
+# each step of publishing).
+foreach(fault interrupt_trajectory interrupt_search kill_any_time concurrent_runs full_disk)
+  add_test(NAME app.fault_${fault}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_faults.sh $<TARGET_FILE:openpost> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/faults/${fault} ${fault})
+  set_tests_properties(app.fault_${fault} PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "${fault}: passed")
+endforeach()

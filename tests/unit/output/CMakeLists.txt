@@ -1,5 +1,6 @@
 openpost_add_unit_tests(output
   atomic_file_test.cpp
+  output_folder_test.cpp
   trajectory_csv_test.cpp
   run_summary_test.cpp
 )

@@ -65,14 +65,22 @@ TEST(TrajectoryCsv, RowOfTheWrongWidthIsAProgrammingError) {
   EXPECT_THROW(csv.add_row(two, std::nullopt), std::logic_error);
 }
 
-TEST(IterationsCsv, OneRowPerIteration) {
-  const IterationRecord rows[] = {{0, 1.5, 0.25, 2, 0.0, 0.0, 0.0, 1, {2700.0}},
-                                  {1, 1.25, 1e-7, 1, 0.125, 0.1, 0.025, 4, {2425.5}}};
+TEST(IterationsCsv, OneRowPerIterationWrittenAsTheSearchGoes) {
+  ScratchDir dir;
   const std::string headers[] = {"DELV@2[m/s]"};
-  EXPECT_EQ(iterations_csv(rows, headers),
-            "ITERATION,COST,CONSTRAINT_ERROR,ACTIVE,STEP,OPTIMIZATION_STEP,CORRECTION_STEP,TRAJECTORIES,DELV@2[m/s]\n"
-            "0,1.5,0.25,2,0,0,0,1,2700\n"
-            "1,1.25,1e-07,1,0.125,0.1,0.025,4,2425.5\n");
+  IterationsCsv csv(dir.path() / "iterations.csv", headers);
+  const auto partial = [&] {  // the temporary file a kill would leave: every row added so far
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path())) return read_text(entry.path());
+    return std::string();
+  };
+  const std::string header =
+      "ITERATION,COST,CONSTRAINT_ERROR,ACTIVE,STEP,OPTIMIZATION_STEP,CORRECTION_STEP,TRAJECTORIES,DELV@2[m/s]\n";
+  EXPECT_EQ(partial(), header);
+  csv.add({0, 1.5, 0.25, 2, 0.0, 0.0, 0.0, 1, {2700.0}});
+  EXPECT_EQ(partial(), header + "0,1.5,0.25,2,0,0,0,1,2700\n");
+  csv.add({1, 1.25, 1e-7, 1, 0.125, 0.1, 0.025, 4, {2425.5}});
+  csv.commit();
+  EXPECT_EQ(read_text(dir.path() / "iterations.csv"), header + "0,1.5,0.25,2,0,0,0,1,2700\n1,1.25,1e-07,1,0.125,0.1,0.025,4,2425.5\n");
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stop_token>
 #include <fmt/format.h>
 
 #include "fly_deck.hpp"
@@ -257,6 +258,45 @@ $TABLE NAME = 'CL', ARGS = 'ALPHA', X = -10.0, 10.0, F = 0.0, 0.0 $END
   EXPECT_GE(result.clamp_counts[0].count, result.derivative_evaluations);
   EXPECT_LE(result.clamp_counts[0].count, result.derivative_evaluations + 8);
   EXPECT_EQ(result.steps, 10u + 20u);  // RK4: 10 steps of 0.5 s, 20 of 0.25 s
+}
+
+}  // namespace
+}  // namespace openpost::sim
+
+namespace openpost::sim {
+namespace {
+
+// A row counter that requests the flight's stop at its tenth row (as SIGINT does from the watcher
+// thread of `openpost run`).
+class StopAtTenthRow final : public TrajectoryObserver {
+ public:
+  void row(const VariableValues& values, std::optional<double> /*event*/) override {
+    last_time_s = values[*find_variable("TIME")];
+    if (++rows == 10) stop.request_stop();
+  }
+  std::stop_source stop;
+  int rows = 0;
+  double last_time_s = -1.0;
+};
+
+TEST(Interruption, AStopRequestEndsTheFlightBeforeItsNextStepWithARowThere) {
+  // PRNC = DT = 1 s: a row each step; the stop comes with the row at t = 9 s (event 1's row is
+  // the first), the flight ends before the next step, with a last row at t = 9 s.
+  const input::Deck deck = test::read_test_deck(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'NONE', GDLAT = 0, LONG = 0, ALTITO = 100000.0,
+  VELI = 1000.0, GAMMAI = 0.0, AZVELI = 90.0, DT = 1.0, PRNC = 1.0, FESN = 2,
+$END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 100.0 $END
+)");
+  StopAtTenthRow rows;
+  FlightOptions options;
+  options.stop = rows.stop.get_token();
+  const FlightResult result = test::fly_deck(deck, &rows, options);
+  EXPECT_EQ(result.end, FlightEnd::interrupted);
+  EXPECT_EQ(result.reason, "interrupted at t = 9 s in the phase of event 1");
+  EXPECT_EQ(rows.rows, 11);
+  EXPECT_EQ(rows.last_time_s, 9.0);
+  EXPECT_EQ(result.steps, 9u);
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ struct IterationReport {
 
 struct SearchResult {
   bool converged = false;  // every constraint met and the method's own stopping test passed
+  // SearchSettings::stop was requested: u is the last iterate reported (or the start), and
+  // final_values holds no evaluation of it (its failure says so).
+  bool interrupted = false;
   std::string reason;      // why the search ended, for the summary
   std::vector<double> u;   // the final independent variables
   Evaluation final_values;  // the model at u

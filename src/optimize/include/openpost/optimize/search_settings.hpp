@@ -3,6 +3,7 @@
 // every SRCHM; each field says which methods read it.
 
 #include <cstddef>
+#include <stop_token>
 
 #include "openpost/optimize/search_result.hpp"
 #include "openpost/optimize/weighted_problem.hpp"
@@ -29,6 +30,9 @@ struct SearchSettings {
   // 0: one per core. The result does not depend on it.
   std::size_t threads = 0;
   IterationObserver on_iteration;
+  // A request to stop (the command line's SIGINT and SIGTERM): the search ends before its next
+  // evaluation is used, with SearchResult::interrupted and its last iterate.
+  std::stop_token stop;
 };
 
 }  // namespace openpost::optimize

@@ -28,8 +28,11 @@ enum class PerturbedFlights { resumed, from_start };
 
 class TrajectoryModel final : public Model {
  public:
+  // `flights` gives every trajectory's progress report and stop request (sim::FlightOptions; its
+  // steps cap and checkpoints are the model's own); its progress() must be safe to call from
+  // several threads at once.
   TrajectoryModel(const input::Deck& deck, input::SearchDefinition definition,
-                  PerturbedFlights perturbed = PerturbedFlights::resumed);
+                  PerturbedFlights perturbed = PerturbedFlights::resumed, sim::FlightOptions flights = {});
 
   [[nodiscard]] Evaluation evaluate(std::span<const double> u) const override;
   [[nodiscard]] Evaluation evaluate_near(std::span<const double> u, std::size_t changed,
@@ -45,7 +48,7 @@ class TrajectoryModel final : public Model {
   const input::Deck& deck_;
   input::SearchDefinition definition_;
   PerturbedFlights perturbed_;
-  std::size_t max_steps_per_phase_;
+  sim::FlightOptions flights_;  // with the steps cap of a search trajectory
 };
 
 // The problem of a deck's search: names, starts, perturbations (PERT, or 1e-6 of the start's

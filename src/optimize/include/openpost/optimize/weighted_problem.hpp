@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <optional>
 #include <span>
+#include <stdexcept>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -32,9 +34,17 @@ struct Sensitivities {
   std::optional<std::string> failure;  // a perturbed evaluation failed: which, and why
 };
 
+// Thrown by the weighted problem's evaluations once its stop was requested (SearchSettings::stop):
+// the search ends where it is; solve() returns it as an interrupted result.
+class SearchInterrupted : public std::runtime_error {
+ public:
+  SearchInterrupted() : std::runtime_error("the search was interrupted") {}
+};
+
 class WeightedProblem {
  public:
-  WeightedProblem(const Model& model, const ProblemSpec& spec);
+  // Evaluations throw SearchInterrupted once `stop` is requested.
+  WeightedProblem(const Model& model, const ProblemSpec& spec, std::stop_token stop = {});
 
   [[nodiscard]] const Scaling& scaling() const { return scaling_; }
   [[nodiscard]] std::size_t variable_count() const { return scaling_.spec().variables.size(); }
@@ -65,6 +75,7 @@ class WeightedProblem {
 
   const Model& model_;
   Scaling scaling_;
+  std::stop_token stop_;
   mutable std::atomic<std::size_t> evaluations_{0};
   mutable std::atomic<std::size_t> work_{0};
 };

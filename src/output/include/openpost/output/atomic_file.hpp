@@ -20,6 +20,8 @@ class AtomicFile {
   ~AtomicFile();  // removes the temporary file unless commit() succeeded
 
   void write(std::string_view text);
+  // Hands what was written to the system, so that a killed process leaves it in the temporary file.
+  void flush();
 
   // Flushes, closes and renames the temporary file over the target; throws std::runtime_error
   // (and leaves the target as it was) if any write failed.

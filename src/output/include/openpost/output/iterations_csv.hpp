@@ -1,9 +1,13 @@
 #pragma once
-// iterations.csv (DECK.md section 5): after a search, one row per iteration.
+// iterations.csv (DECK.md section 5): after a search, one row per iteration, written as the
+// search goes (a killed search leaves its rows in the run's staging folder, output_folder.hpp).
 
+#include <filesystem>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "openpost/output/atomic_file.hpp"
 
 namespace openpost::output {
 
@@ -19,10 +23,18 @@ struct IterationRecord {
   std::vector<double> independents;  // the independent variables, in the deck's units
 };
 
-// The CSV text: ITERATION,COST,CONSTRAINT_ERROR,ACTIVE,STEP,OPTIMIZATION_STEP,CORRECTION_STEP,
-// TRAJECTORIES, then one column per independent variable headed by `independent_headers`
-// (e.g. 'DELV@2[m/s]'), and one row per record.
-[[nodiscard]] std::string iterations_csv(std::span<const IterationRecord> iterations,
-                                         std::span<const std::string> independent_headers);
+// The columns ITERATION,COST,CONSTRAINT_ERROR,ACTIVE,STEP,OPTIMIZATION_STEP,CORRECTION_STEP,
+// TRAJECTORIES, then one per independent variable headed by `independent_headers` (e.g.
+// 'DELV@2[m/s]'); one row per add(), handed to the system at once. The file appears at `path`
+// only when commit() succeeds.
+class IterationsCsv {
+ public:
+  IterationsCsv(const std::filesystem::path& path, std::span<const std::string> independent_headers);
+  void add(const IterationRecord& iteration);
+  void commit() { file_.commit(); }
+
+ private:
+  AtomicFile file_;
+};
 
 }  // namespace openpost::output

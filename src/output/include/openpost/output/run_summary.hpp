@@ -19,6 +19,7 @@ enum class RunStatus {
   done,           // simulated, or the search converged (exit 0)
   not_converged,  // the search ended without converging (exit 3)
   aborted,        // the trajectory was aborted (exit 4)
+  interrupted,    // SIGINT or SIGTERM stopped the run (exit 128 + the signal): the outputs so far
 };
 
 struct EventRecord {
@@ -45,6 +46,9 @@ struct IndependentRecord {
 struct SearchRecord {
   std::string method;
   bool converged = false;
+  // Stopped by SIGINT or SIGTERM: the independent variables are the last iterate's, whose
+  // trajectory was not flown (no constraint values).
+  bool interrupted = false;
   int iterations = 0;
   int trajectories = 0;  // trajectories flown, nominal and perturbed
   std::optional<std::pair<VariableId, double>> cost_si;  // OPTVAR and its final value

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ enum class FlightEnd {
   final_event,  // the event FESN occurred
   aborted,      // MAXTIM, ALTMAX or ALTMIN was reached (DECK.md: exit status 4): `abort` says which
   failed,       // a numerical failure or a phase that could not be started: `failure` says which
+  interrupted,  // FlightOptions::stop was requested (SIGINT, SIGTERM): the rows end where it stopped
 };
 
 // The pseudo-abort that ended an aborted flight (manual p. VI-1).
@@ -76,6 +78,9 @@ struct FlightOptions {
   // for progress reports on long runs; empty: none.
   std::function<void(double time_s, double phase_event)> progress;
   std::size_t progress_every_steps = 4096;
+  // A request to stop (the command line's SIGINT and SIGTERM): the flight ends, interrupted, before
+  // its next step. progress() may be called from several flights at once (a search's threads).
+  std::stop_token stop;
   // When set, receives a checkpoint at every event occurrence (resume() flies on from one).
   std::vector<FlightCheckpoint>* checkpoints = nullptr;
 };
