@@ -18,7 +18,7 @@ set(OPENPOST_DOMAIN_GRAPH
   "input: core math integrators planet atmosphere vehicle guidance auxiliary"
   "scenario: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics sim input"
   "optimize: core math events sim input scenario"
-  "montecarlo: core math sim"
+  "montecarlo: core math events sim input scenario optimize output"
   "output: core math"
   "app: core math integrators planet atmosphere vehicle guidance events orbit auxiliary dynamics sim scenario optimize montecarlo input output"
 )

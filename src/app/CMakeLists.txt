@@ -6,9 +6,10 @@ add_executable(openpost
   deck_summary.cpp
   interrupt.cpp
   run_trajectory.cpp
-  run_search.cpp)
+  run_search.cpp
+  run_monte.cpp)
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize openpost_output openpost_warnings
+target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize openpost_montecarlo openpost_output openpost_warnings
                       CLI11::CLI11 fmt::fmt)
 openpost_link_mode(openpost WHOLE_PROGRAM)
 

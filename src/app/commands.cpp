@@ -19,6 +19,7 @@
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/output/output_folder.hpp"
 #include "openpost/scenario/flight_settings.hpp"
+#include "run_monte.hpp"
 #include "run_search.hpp"
 #include "run_trajectory.hpp"
 
@@ -61,7 +62,7 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
 
 }  // namespace
 
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads) {
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume) {
   const std::optional<std::filesystem::path> dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
   if (!dir) {
     say(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
@@ -71,9 +72,13 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
   const InterruptWatch interrupts;
   const std::optional<CheckedDeck> checked = read_and_report(deck_path);
   if (!checked) return kExitDeckError;
+  if (resume && !checked->deck.monte) {
+    say(stderr, "openpost run: --resume goes on with a Monte Carlo run, and {} has no $MONTE\n", deck_path);
+    return kExitUsage;
+  }
   std::optional<output::OutputFolder> folder;
   try {
-    folder.emplace(*dir);
+    folder.emplace(*dir, resume);
   } catch (const output::OutputFolderRefused& e) {
     say(stderr, "openpost run: {}\n", e.what());
     return kExitUsage;
@@ -82,8 +87,10 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
     return kExitOutputFailed;
   }
   try {
-    const int status = checked->deck.search ? run_search(checked->deck, *folder, threads, interrupts.token())
-                                            : run_trajectory(checked->deck, checked->flight, *folder, interrupts.token());
+    const input::Deck& deck = checked->deck;
+    const int status = deck.monte    ? run_monte(deck, checked->flight, *folder, threads, interrupts.token(), resume)
+                       : deck.search ? run_search(deck, *folder, threads, interrupts.token())
+                                     : run_trajectory(deck, checked->flight, *folder, interrupts.token());
     folder->publish();
     say("outputs in {}\n", dir->string());
     return status == kExitInterrupted ? kExitInterrupted + interrupts.signal() : status;

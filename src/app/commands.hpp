@@ -24,8 +24,9 @@ enum ExitStatus : int {
 // limits are far beyond a useful count, and fail or wrap past them).
 inline constexpr std::size_t kMaxThreads = 256;
 
-// `threads`: for a search's sensitivities (0: one per core).
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads);
+// `threads`: for a search's sensitivities or a Monte Carlo run's samples (0: one per core);
+// `resume`: a Monte Carlo run goes on from the samples a killed or interrupted one finished.
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume);
 int check_command(const std::string& deck_path);
 int vars_command(const std::optional<std::string>& word);
 

@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
                   "threads for a search's perturbed trajectories, 0 to 256 (default 0: one per core; the results do "
                   "not depend on it)")
       ->check(CLI::Range(std::size_t{0}, app::kMaxThreads));
+  bool resume = false;
+  run->add_flag("--resume", resume,
+                "a $MONTE deck: keep the samples a killed or interrupted run into the output folder finished, and fly the rest");
 
   auto* check = cli.add_subcommand("check", "read and validate a deck only");
   check->add_option("DECK", deck, "the input deck (*.deck)")->required();
@@ -46,7 +49,7 @@ int main(int argc, char** argv) {
     return app::kExitUsage;
   }
 
-  if (run->parsed()) return app::run_command(deck, out_dir, threads);
+  if (run->parsed()) return app::run_command(deck, out_dir, threads, resume);
   if (check->parsed()) return app::check_command(deck);
   if (vars->parsed()) return app::vars_command(word);
   return app::kExitUsage;

@@ -167,16 +167,6 @@ void write_interrupted_summary(const input::Deck& deck, const input::SearchDefin
   output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
 }
 
-optimize::SearchSettings settings_of(const input::SearchDefinition& d) {
-  optimize::SearchSettings s;
-  s.max_iterations = d.max_iterations;
-  s.differences = d.central_differences ? optimize::DifferenceScheme::central : optimize::DifferenceScheme::forward;
-  s.cost_tolerance = d.cost_tolerance;
-  s.variable_tolerance = d.variable_tolerance;
-  s.optimization_step = d.optimization_step;
-  s.penalty_weight = d.penalty_weight;
-  return s;
-}
 
 }  // namespace
 
@@ -208,7 +198,7 @@ int run_search(const input::Deck& deck, const output::OutputFolder& folder, std:
   std::vector<std::string> headers;
   for (const SearchColumn& c : columns) headers.push_back(column_header(c, deck.units));
   output::IterationsCsv iterations(folder.staged("iterations.csv"), headers);
-  optimize::SearchSettings settings = settings_of(definition);
+  optimize::SearchSettings settings = optimize::search_settings(definition);
   settings.threads = threads;
   settings.stop = stop;
   settings.on_iteration = [&](const optimize::IterationReport& r) {

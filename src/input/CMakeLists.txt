@@ -16,6 +16,8 @@ openpost_add_domain(input
     propulsion_settings.cpp
     mass_check.cpp
     search_check.cpp
+    monte_check.cpp
+    monte_definition.cpp
     search_definition.cpp
     deck_reader.cpp
     deck_writer.cpp

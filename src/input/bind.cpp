@@ -282,14 +282,6 @@ std::vector<BoundGroup> bind_groups(const NamelistFile& file, UnitSystem units, 
       out.add(std::move(d));
       continue;
     }
-    if (*kind == GroupKind::monte) {
-      Diagnostic d = make_diagnostic(msg::kMonteNotAvailable);
-      d.loc = g.loc;
-      d.key_path = "$MONTE";
-      d.suggestion = "remove the $MONTE group to fly the nominal trajectory";
-      out.add(std::move(d));
-      continue;
-    }
     BoundGroup group;
     group.kind = *kind;
     group.loc = g.loc;

@@ -29,7 +29,7 @@ struct BoundGroup {
 // UNITS itself are reported when the group is bound.
 [[nodiscard]] UnitSystem declared_units(const NamelistFile& file);
 
-// Binds every known group; unknown groups and $MONTE are reported and skipped.
+// Binds every known group; unknown groups are reported and skipped.
 [[nodiscard]] std::vector<BoundGroup> bind_groups(const NamelistFile& file, UnitSystem units, Diagnostics& out);
 
 // The deck unit symbol of a real input's dimension, for messages ("ft", "deg"); empty if none.

@@ -8,6 +8,7 @@
 #include "openpost/auxiliary/range.hpp"
 #include "openpost/input/choice.hpp"
 #include "openpost/input/deck.hpp"
+#include "openpost/input/monte_definition.hpp"
 #include "openpost/vehicle/heating.hpp"
 #include "openpost/vehicle/propulsion.hpp"
 
@@ -40,5 +41,11 @@ inline constexpr std::array kOptimizationSenses{Choice{"MAX", true}, Choice{"MIN
 static_assert(maps_every_choice("OPT", kOptimizationSenses));
 inline constexpr std::array kDifferenceSchemes{Choice{"FORWARD", false}, Choice{"CENTRAL", true}};
 static_assert(maps_every_choice("DIFFS", kDifferenceSchemes));
+
+// $MONTE: DISTYP.
+inline constexpr std::array kDistributions{Choice{"NORMAL", Distribution::normal}, Choice{"UNIFORM", Distribution::uniform},
+                                           Choice{"TNORMAL", Distribution::truncated_normal},
+                                           Choice{"GRID", Distribution::grid}};
+static_assert(maps_every_choice("DISTYP", kDistributions));
 
 }  // namespace openpost::input::choices

@@ -41,6 +41,12 @@ void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string ke
   out.add(std::move(d));
 }
 
+const Phase* phase_at(const std::vector<Phase>& phases, double number) {
+  for (const Phase& p : phases)
+    if (p.event_number == number) return &p;
+  return nullptr;
+}
+
 std::string expected_event_numbers(const std::vector<Phase>& phases) {
   std::string numbers;
   for (const Phase& p : phases) numbers += fmt::format("{}{}", numbers.empty() ? "" : ", ", p.event_number);
@@ -111,7 +117,14 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
                                Diagnostics& out) {
   std::vector<const BoundGroup*> gendat, tables;
   const BoundGroup* search = nullptr;
+  const BoundGroup* monte = nullptr;
   for (const BoundGroup& g : groups) {
+    if (g.kind == GroupKind::monte) {
+      if (monte)
+        report(out, make_diagnostic(msg::kMonteRepeated), g.loc, g.label, "one $MONTE group");
+      else
+        monte = &g;
+    }
     if (g.kind == GroupKind::gendat) gendat.push_back(&g);
     if (g.kind == GroupKind::table) tables.push_back(&g);
     if (g.kind == GroupKind::search) {
@@ -170,6 +183,10 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
     check_search(*search, deck.phases, deck.units, out);
     deck.search = search->values;
     deck.search_loc = search->loc;
+  }
+  if (monte) {
+    check_monte(*monte, deck.phases, deck.units, search != nullptr, out);
+    deck.monte = monte->values;
   }
   if (out.has_errors()) return std::nullopt;
   return deck;

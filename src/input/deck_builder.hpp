@@ -35,9 +35,15 @@ void check_auxiliary(const Deck& deck, Diagnostics& out);   // auxiliary_setting
 // "$GENDAT (event 2)": how diagnostics name a phase's group.
 [[nodiscard]] std::string phase_label(const Phase& p);
 void check_search(const BoundGroup& search, const std::vector<Phase>& phases, UnitSystem units, Diagnostics& out);
+// The $MONTE group (docs/montecarlo.md): its dispersed inputs, their distributions, DISCOR, the
+// outputs and RETARG (`has_search`: the deck has a $SEARCH to re-run).
+void check_monte(const BoundGroup& monte, const std::vector<Phase>& phases, UnitSystem units, bool has_search,
+                 Diagnostics& out);
 
 // "one of the event numbers: 1, 10, 20.5", the expected text of a reference to an event.
 [[nodiscard]] std::string expected_event_numbers(const std::vector<Phase>& phases);
+// The phase of event `number`; null when the deck has no such event.
+[[nodiscard]] const Phase* phase_at(const std::vector<Phase>& phases, double number);
 
 // Reports `spec` at `loc` with a key path, an expected text and a suggestion.
 void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string key, std::string expected = {},

@@ -18,12 +18,6 @@ namespace msg = messages;
 
 namespace {
 
-const Phase* phase_at(const std::vector<Phase>& phases, double number) {
-  for (const Phase& p : phases)
-    if (p.event_number == number) return &p;
-  return nullptr;
-}
-
 // Decomposition (Appendix A): each segment's subproblem square, of equalities, and a master
 // problem with a variable.
 void check_decomposition(const BoundGroup& search, Diagnostics& out) {

@@ -156,4 +156,15 @@ ProblemSpec problem_spec(const input::SearchDefinition& definition) {
   return spec;
 }
 
+SearchSettings search_settings(const input::SearchDefinition& d) {
+  SearchSettings s;
+  s.max_iterations = d.max_iterations;
+  s.differences = d.central_differences ? DifferenceScheme::central : DifferenceScheme::forward;
+  s.cost_tolerance = d.cost_tolerance;
+  s.variable_tolerance = d.variable_tolerance;
+  s.optimization_step = d.optimization_step;
+  s.penalty_weight = d.penalty_weight;
+  return s;
+}
+
 }  // namespace openpost::optimize

@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kRunFiles = {"trajectory.csv", "summary.json", "iterations.csv"};
+constexpr std::array<std::string_view, 5> kRunFiles = {"trajectory.csv", "summary.json", "iterations.csv", "samples.csv",
+                                                      "statistics.json"};
 
 std::string system_reason() { return std::strerror(errno); }
 
@@ -88,7 +89,7 @@ void sync_folder(const fs::path& folder) {
 
 std::span<const std::string_view> run_file_names() { return kRunFiles; }
 
-OutputFolder::OutputFolder(const fs::path& given) : folder_(real_folder(given)) {
+OutputFolder::OutputFolder(const fs::path& given, bool resume) : folder_(real_folder(given)) {
   const std::string name = folder_.filename().string();
   const fs::path parent = folder_.parent_path();
   staging_ = parent / fmt::format(".{}.openpost-new", name);
@@ -121,12 +122,12 @@ OutputFolder::OutputFolder(const fs::path& given) : folder_(real_folder(given)) 
     const std::string pid = std::to_string(::getpid());
     if (::ftruncate(lock_fd_, 0) != 0 || ::pwrite(lock_fd_, pid.data(), pid.size(), 0) < 0)
       throw OutputFolderError(fmt::format("cannot write {}: {}", lock_path_.string(), system_reason()));
-    fs::remove_all(staging_);  // a killed run's unpublished files
+    if (!resume) fs::remove_all(staging_);  // a killed run's unpublished files
     // A run killed between the two renames of a file system without the exchange: the old set back.
     if (fs::exists(staging_old()) && !fs::exists(folder_)) fs::rename(staging_old(), folder_);
     fs::remove_all(staging_old());
     check_only_run_files(folder_, given);
-    fs::create_directory(staging_);
+    fs::create_directories(staging_);
   } catch (const fs::filesystem_error& e) {
     release();
     throw OutputFolderError(fmt::format("cannot prepare the output folder '{}': {}", given.string(), e.what()));

@@ -114,6 +114,7 @@ struct Deck {
   std::vector<DeckTable> tables;
   std::optional<InputSet> search;
   SourceLoc search_loc;
+  std::optional<InputSet> monte;  // the $MONTE group (monte_definition.hpp)
 
   [[nodiscard]] const DeckTable* find_table(std::string_view name) const;
   [[nodiscard]] const Phase* find_phase(double event_number) const;

@@ -15,8 +15,7 @@ inline constexpr MessageSpec kDeckUnreadable{"DECK_UNREADABLE", S::error, "canno
 inline constexpr MessageSpec kDeckTooLarge{"DECK_TOO_LARGE", S::error, "the deck is larger than {} MiB"};
 inline constexpr MessageSpec kDeckEmpty{"DECK_NO_GENDAT", S::error, "the deck has no $GENDAT group"};
 inline constexpr MessageSpec kUnknownGroup{"UNKNOWN_GROUP", S::error, "unknown group ${}"};
-inline constexpr MessageSpec kMonteNotAvailable{"MONTE_NOT_AVAILABLE", S::error,
-                                                "Monte Carlo dispersions ($MONTE) are not available in this version"};
+inline constexpr MessageSpec kMonteRepeated{"MONTE_REPEATED", S::error, "a deck has at most one $MONTE group"};
 inline constexpr MessageSpec kSearchRepeated{"SEARCH_REPEATED", S::error, "a deck has at most one $SEARCH group"};
 // ---- one assignment
 inline constexpr MessageSpec kUnknownInput{"UNKNOWN_INPUT", S::error, "unknown input {} in {}"};
@@ -123,9 +122,29 @@ inline constexpr MessageSpec kSearchNoMasterVariable{
     "SEARCH_NO_MASTER_VARIABLE", S::error,
     "every INDVR is a segment's control (INDSEG > 0) and no segment target varies (TGTVAR): the master problem has "
     "no variable"};
+// ---- Monte Carlo ($MONTE)
+inline constexpr MessageSpec kMonteNoDispersion{"MONTE_NO_DISPERSION", S::error, "the $MONTE disperses no input (DISVR)"};
+inline constexpr MessageSpec kMonteNoOutput{"MONTE_NO_OUTPUT", S::error, "the $MONTE records no variable (MCVR)"};
+inline constexpr MessageSpec kMonteNoSuchEvent{"MONTE_NO_SUCH_EVENT", S::error, "{} = {}: no event has that number"};
+inline constexpr MessageSpec kMonteIncomplete{"MONTE_INCOMPLETE", S::error, "DISTYP({}) = '{}' needs {}({})"};
+inline constexpr MessageSpec kMonteBoundsCrossed{"MONTE_BOUNDS_CROSSED", S::error,
+                                                 "DISMIN({}) is not below DISMAX({}): DISVR({}) has no range"};
+inline constexpr MessageSpec kMonteValueOutOfRange{"MONTE_VALUE_OUT_OF_RANGE", S::error,
+                                                   "{}({}) = {} is outside the range of {}, the input DISVR({}) disperses"};
+inline constexpr MessageSpec kMonteNoNominal{"MONTE_NO_NOMINAL", S::error,
+                                             "DISVR({}) = '{}' has no value at event {} to disperse about"};
+inline constexpr MessageSpec kMonteInputNotAtEvent{"MONTE_INPUT_NOT_AT_EVENT", S::error,
+                                                   "DISVR({}) = '{}' is set only in the first $GENDAT, not at event {}"};
+inline constexpr MessageSpec kMonteDispersedTwice{"MONTE_DISPERSED_TWICE", S::error,
+                                                  "DISVR({}) and DISVR({}) both disperse '{}' of event {}"};
+inline constexpr MessageSpec kMonteCorrelation{"MONTE_CORRELATION", S::error, "DISCOR is not a correlation matrix: {}"};
+inline constexpr MessageSpec kMonteRetargetNoSearch{"MONTE_RETARGET_NO_SEARCH", S::error,
+                                                    "RETARG = .TRUE. re-runs the $SEARCH, but the deck has none"};
+inline constexpr MessageSpec kMonteTooManySamples{"MONTE_TOO_MANY_SAMPLES", S::error,
+                                                  "NSAMP and the grids make {} samples, more than {}"};
 
 inline constexpr auto kAll = std::to_array<MessageSpec>({
-    kDeckUnreadable, kDeckTooLarge, kDeckEmpty, kUnknownGroup, kMonteNotAvailable, kSearchRepeated, kUnknownInput,
+    kDeckUnreadable, kDeckTooLarge, kDeckEmpty, kUnknownGroup, kMonteRepeated, kSearchRepeated, kUnknownInput,
     kInputInOtherGroup, kNotAnArray, kSubscriptCount, kSubscriptOutOfRange, kTooManyValues, kWrongType,
     kNotAnInteger, kUnknownChoice, kUnknownVariable, kUnknownInputName, kOutOfRange, kDuplicateAssignment,
     kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,
@@ -140,6 +159,9 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kSearchNoVariables, kSearchIncomplete, kSearchNoSuchEvent, kSearchNoObjective, kSearchNoStartValue,
     kSearchInputNotAtEvent, kSearchBoundsCrossed, kSearchSegmentInequality, kSearchTargetNotInSegment,
     kSearchSegmentNotSquare, kSearchNoMasterVariable, kSearchValueOutOfRange, kSearchPerturbationNotPositive,
+    kMonteNoDispersion, kMonteNoOutput, kMonteNoSuchEvent, kMonteIncomplete, kMonteBoundsCrossed,
+    kMonteValueOutOfRange, kMonteNoNominal, kMonteInputNotAtEvent, kMonteDispersedTwice, kMonteCorrelation,
+    kMonteRetargetNoSearch, kMonteTooManySamples,
 });
 
 }  // namespace openpost::input::messages

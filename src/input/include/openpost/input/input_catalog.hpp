@@ -10,6 +10,7 @@
 #include "openpost/core/variables.hpp"
 #include "openpost/input/catalog/auxiliary_inputs.hpp"
 #include "openpost/input/catalog/catalog_common.hpp"
+#include "openpost/input/catalog/dispersion_inputs.hpp"
 #include "openpost/input/catalog/heating_inputs.hpp"
 #include "openpost/input/catalog/propulsion_inputs.hpp"
 #include "openpost/input/catalog/steering_inputs.hpp"
@@ -268,6 +269,6 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
 
 // Every input: the base rows above, then each vehicle model's own.
 inline constexpr auto kInputs = concat_arrays(kBaseInputs, kPropulsionInputs, kSteeringInputs, kHeatingInputs, kTrimInputs,
-                                              kAuxiliaryInputs);
+                                              kAuxiliaryInputs, kDispersionInputs);
 
 }  // namespace openpost::input::catalog

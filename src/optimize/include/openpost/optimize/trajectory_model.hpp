@@ -19,6 +19,7 @@
 #include "openpost/input/deck.hpp"
 #include "openpost/input/search_definition.hpp"
 #include "openpost/optimize/problem.hpp"
+#include "openpost/optimize/search_settings.hpp"
 #include "openpost/sim/flight.hpp"
 
 namespace openpost::optimize {
@@ -55,5 +56,9 @@ class TrajectoryModel final : public Model {
 // magnitude, at least 1e-6 SI), tolerances (DEPTL, or the variable's default event tolerance),
 // cost and WOPT.
 [[nodiscard]] ProblemSpec problem_spec(const input::SearchDefinition& definition);
+
+// The settings the deck's $SEARCH gives its method (MAXITR, DIFFS, COSTTL, INDVTL, OPTSTP, PENWT);
+// threads, observer and stop are the caller's.
+[[nodiscard]] SearchSettings search_settings(const input::SearchDefinition& definition);
 
 }  // namespace openpost::optimize

@@ -49,7 +49,8 @@ class OutputFolder {
   // killed run and makes a new one. Throws OutputFolderRefused if the folder is in use by another
   // run, holds files a run does not write or is not a folder; OutputFolderError if it cannot be
   // written.
-  explicit OutputFolder(const std::filesystem::path& folder);
+  // `resume`: keep the staging folder a killed run left (its files are the run's to go on with).
+  explicit OutputFolder(const std::filesystem::path& folder, bool resume = false);
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
   OutputFolder(OutputFolder&&) = delete;

@@ -1,0 +1,146 @@
+#include "run_monte.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "console.hpp"
+#include "openpost/input/monte_definition.hpp"
+#include "openpost/montecarlo/runner.hpp"
+#include "openpost/montecarlo/statistics.hpp"
+#include "openpost/output/atomic_file.hpp"
+#include "openpost/output/run_summary.hpp"
+#include "openpost/output/samples_csv.hpp"
+#include "openpost/output/statistics_json.hpp"
+
+namespace openpost::app {
+
+namespace {
+
+constexpr std::string_view kJournal = "samples.journal.csv";
+
+std::string event_text(double event) { return fmt::format("{}", event); }
+
+// 'PITPC(2)@2[deg]', 'ALTITO@3[ft]'; an output where the trajectory ended: 'ALTITO[ft]'.
+std::string header(std::string_view name, std::optional<double> event, Dimension dimension, UnitSystem units) {
+  const std::string_view unit = deck_unit(dimension, units).symbol;
+  const std::string at = event ? "@" + event_text(*event) : std::string();
+  return unit.empty() ? fmt::format("{}{}", name, at) : fmt::format("{}{}[{}]", name, at, unit);
+}
+
+// The rows a run into this folder finished: the journal a killed run left in the staging
+// folder, else the samples.csv an interrupted run published. Refused when its columns are not
+// this deck's.
+std::map<std::size_t, output::SampleRow> finished_rows(const output::OutputFolder& folder, const std::string& columns,
+                                                       std::size_t inputs, std::size_t outputs) {
+  std::map<std::size_t, output::SampleRow> rows;
+  const std::filesystem::path journal = folder.staged(kJournal), published = folder.path() / "samples.csv";
+  const std::filesystem::path& source = std::filesystem::exists(journal) ? journal : published;
+  std::ifstream in(source);
+  if (!in) return rows;
+  std::string line;
+  std::getline(in, line);
+  if (line + "\n" != columns)
+    throw std::runtime_error(fmt::format("--resume: {} holds the samples of another $MONTE (its columns differ); "
+                                         "run without --resume to start again",
+                                         source.string()));
+  while (std::getline(in, line))
+    if (std::optional<output::SampleRow> row = output::parse_samples_csv_line(line, inputs, outputs))
+      rows.emplace(row->sample, std::move(*row));  // a line a kill cut short is not one
+  return rows;
+}
+
+// Where the samples are, every 2 s on standard error.
+class MonteProgress {
+ public:
+  MonteProgress(std::size_t total, std::size_t already) : total_(total), already_(already) {}
+  void sample_done(bool failed) {
+    ++done_;
+    failed_ += failed ? 1 : 0;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_ < std::chrono::seconds(2) && already_ + done_ < total_) return;
+    last_ = now;
+    const double seconds = std::chrono::duration<double>(now - start_).count();
+    const double rate = static_cast<double>(done_) / std::max(seconds, 1e-9);
+    say(stderr, "  ... {}/{} samples ({} not done), {:.1f} samples/s, about {:.0f} s left\n", already_ + done_, total_,
+        failed_, rate, static_cast<double>(total_ - already_ - done_) / std::max(rate, 1e-9));
+  }
+
+ private:
+  std::size_t total_, already_, done_ = 0, failed_ = 0;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+};
+
+}  // namespace
+
+int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const output::OutputFolder& folder,
+              std::size_t threads, const std::stop_token& stop, bool resume) {
+  const input::MonteDefinition definition = input::monte_definition(deck);
+  std::vector<std::string> input_headers, output_headers;
+  for (const input::Dispersion& d : definition.dispersions)
+    input_headers.push_back(header(d.name, d.event, d.dimension, deck.units));
+  for (const input::MonteOutput& o : definition.outputs)
+    output_headers.push_back(header(variable_info(o.variable).name, o.event, variable_info(o.variable).dimension, deck.units));
+  const std::string columns = output::samples_csv_header(input_headers, output_headers);
+
+  std::map<std::size_t, output::SampleRow> rows;
+  if (resume) rows = finished_rows(folder, columns, input_headers.size(), output_headers.size());
+  // The journal: every finished row, appended as it comes (a killed run keeps them all).
+  output::AtomicFile rewritten(folder.staged(kJournal));
+  rewritten.write(columns);
+  for (const auto& [sample, row] : rows) rewritten.write(output::samples_csv_line(row));
+  rewritten.commit();
+  std::ofstream journal(folder.staged(kJournal), std::ios::app | std::ios::binary);
+
+  const std::size_t total = definition.sample_count();
+  say("monte carlo: {} samples of {} dispersed input(s), {} output(s){}{}\n", total, definition.dispersions.size(),
+      definition.outputs.size(), definition.retarget ? ", the $SEARCH re-run for each" : "",
+      rows.empty() ? "" : fmt::format("; {} already flown (--resume)", rows.size()));
+  MonteProgress progress(total, rows.size());
+  const std::size_t kept = rows.size();
+  montecarlo::RunOptions options;
+  options.threads = threads;
+  options.stop = stop;
+  options.already_done = [&](std::size_t sample) { return sample < total && rows.contains(sample); };
+  options.on_sample = [&](output::SampleRow row) {
+    journal << output::samples_csv_line(row) << std::flush;
+    progress.sample_done(row.status != "done");
+    rows.emplace(row.sample, std::move(row));
+  };
+  const bool complete = montecarlo::run_samples(deck, definition, options);
+  journal.close();
+  if (!journal) throw std::runtime_error(fmt::format("writing {} failed (disk full?)", folder.staged(kJournal).string()));
+
+  std::vector<output::SampleRow> sorted;
+  for (auto& [sample, row] : rows) sorted.push_back(std::move(row));
+  output::AtomicFile samples(folder.staged("samples.csv"));
+  samples.write(columns);
+  for (const output::SampleRow& row : sorted) samples.write(output::samples_csv_line(row));
+  samples.commit();
+  const output::MonteStatistics stats = montecarlo::statistics(definition, sorted, output_headers, deck.units,
+                                                                 nominal.phases.front().model.planet.equatorial_radius_m);
+  output::write_file_atomically(folder.staged("statistics.json"), output::statistics_json(stats));
+  std::filesystem::remove(folder.staged(kJournal));
+
+  std::string counts;
+  for (const auto& [status, n] : stats.statuses)
+    if (n > 0) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, status);
+  output::RunSummary summary;
+  summary.status = complete ? output::RunStatus::done : output::RunStatus::interrupted;
+  summary.reason = fmt::format("{} of {} samples flown{}: {}", sorted.size(), total,
+                               complete ? "" : " (interrupted: --resume flies the rest)", counts.empty() ? "none" : counts);
+  summary.deck = deck.path;
+  summary.units = deck.units;
+  output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
+  say("{} ({} this run)\n", summary.reason, sorted.size() - kept);
+  return complete ? kExitDone : kExitInterrupted;
+}
+
+}  // namespace openpost::app
