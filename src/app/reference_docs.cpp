@@ -113,7 +113,8 @@ std::string deck_reference_markdown() {
          "METRIC deck would write them. Ranges are given in the METRIC unit. \"carried\" inputs keep their value\n"
          "in later phases until a `$GENDAT` sets them again (POST's carry-over rule); an array's elements\n"
          "that a later group does not set keep theirs.\n";
-  for (input::GroupKind group : {input::GroupKind::gendat, input::GroupKind::search, input::GroupKind::table}) {
+  for (input::GroupKind group : {input::GroupKind::gendat, input::GroupKind::search, input::GroupKind::table,
+                                  input::GroupKind::monte}) {
     out += fmt::format("\n## {}\n", input::group_label(group));
     std::string_view category;
     for (const InputSpec& s : input::all_inputs()) {

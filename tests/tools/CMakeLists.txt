@@ -174,3 +174,11 @@ foreach(fault interrupt_trajectory interrupt_search kill_any_time concurrent_run
             ${CMAKE_CURRENT_BINARY_DIR}/faults/${fault} ${fault})
   set_tests_properties(app.fault_${fault} PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "${fault}: passed")
 endforeach()
+# Issue 20: Monte Carlo runs are the same on any thread count, and a killed or interrupted run
+# resumed with --resume ends with one uninterrupted run's files (tests/tools/monte_runs.sh).
+foreach(monte_case threads kill_resume interrupt_resume)
+  add_test(NAME app.monte_${monte_case}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monte_runs.sh $<TARGET_FILE:openpost> ${run_decks}/ballistic_footprint_4000.deck
+            ${CMAKE_CURRENT_BINARY_DIR}/monte/${monte_case} ${monte_case})
+  set_tests_properties(app.monte_${monte_case} PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "${monte_case}: passed")
+endforeach()

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Monte Carlo runs from the command line (issue 20): the same seed gives byte-identical
+# samples.csv and statistics.json on 1 and 2 threads; a run killed (SIGKILL) or interrupted
+# (SIGINT) and then resumed (--resume) loses no sample, flies none twice, and ends with the files
+# of one uninterrupted run.
+#
+#   monte_runs.sh OPENPOST DECK WORK_DIR CASE      CASE: threads | kill_resume | interrupt_resume
+set -euo pipefail
+openpost=$1 deck=$2 work=$3 case=$4
+rm -rf "$work" && mkdir -p "$work" && cd "$work"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+same() { cmp -s "$1/samples.csv" "$2/samples.csv" && cmp -s "$1/statistics.json" "$2/statistics.json"; }
+
+"$openpost" run "$deck" -o one -j 1 >/dev/null 2>&1 || fail "the reference run failed"
+rows=$(grep -c '^[0-9]' one/samples.csv)
+[ "$rows" -gt 100 ] || fail "the reference run has $rows samples"
+case $case in
+threads)
+  "$openpost" run "$deck" -o two -j 2 >/dev/null 2>&1 || fail "the 2-thread run failed"
+  same one two || fail "1 and 2 threads differ"
+  ;;
+kill_resume | interrupt_resume)
+  signal=KILL; [ "$case" = interrupt_resume ] && signal=INT
+  "$openpost" run "$deck" -o part -j 2 >/dev/null 2>err.txt &
+  pid=$!
+  # Until some samples are done (the progress line), then the signal.
+  for _ in $(seq 300); do grep -q 'samples (' err.txt 2>/dev/null && break; sleep 0.02; done
+  kill -$signal $pid || fail "the run ended before the signal"
+  wait $pid || true
+  if [ "$signal" = INT ]; then
+    grep -q '"status": "interrupted"' part/summary.json || fail "the interrupted run did not say so"
+    kept=$(grep -c '^[0-9]' part/samples.csv)
+  else
+    kept=$(grep -c '^[0-9]' .part.openpost-new/samples.journal.csv)
+  fi
+  [ "$kept" -gt 0 ] && [ "$kept" -lt "$rows" ] || fail "the signal came with $kept of $rows samples done: not in the run"
+  "$openpost" run "$deck" -o part -j 2 --resume >out.txt 2>&1 || fail "--resume failed: $(cat out.txt)"
+  grep -q "already flown (--resume)" out.txt || fail "--resume kept nothing: $(cat out.txt)"
+  same one part || fail "the resumed run's files differ from one uninterrupted run's"
+  ;;
+*) fail "unknown case $case" ;;
+esac
+echo "$case: passed"
