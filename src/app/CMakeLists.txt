@@ -7,11 +7,18 @@ add_executable(openpost
   interrupt.cpp
   run_trajectory.cpp
   run_search.cpp
-  run_monte.cpp)
+  run_monte.cpp
+  ranks.cpp)
 target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize openpost_montecarlo openpost_output openpost_warnings
                       CLI11::CLI11 fmt::fmt)
 openpost_link_mode(openpost WHOLE_PROGRAM)
+# MPI (ranks.hpp): part of the normal build when Debian's OpenMPI is installed (scripts/install-deps).
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_compile_definitions(openpost PRIVATE OPENPOST_WITH_MPI)
+  target_link_libraries(openpost PRIVATE MPI::MPI_CXX)
+endif()
 
 # The reference pages of docs/ come from the program's own tables. `cmake --build <dir> --target docs`
 # rewrites them in the source tree; the test docs.up_to_date fails when they are stale.

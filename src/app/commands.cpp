@@ -19,6 +19,7 @@
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/output/output_folder.hpp"
 #include "openpost/scenario/flight_settings.hpp"
+#include "ranks.hpp"
 #include "run_monte.hpp"
 #include "run_search.hpp"
 #include "run_trajectory.hpp"
@@ -35,15 +36,19 @@ struct CheckedDeck {
   sim::FlightSettings flight;
 };
 
+enum class Report { all, quiet };
+
 // Reads and validates the deck, then forms its flight settings (every phase its events can start:
-// scenario/flight_settings.hpp), printing every diagnostic and a count; nullopt on any error.
-std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
+// scenario/flight_settings.hpp), printing every diagnostic and a count (unless quiet: the other
+// MPI ranks); nullopt on any error.
+std::optional<CheckedDeck> read_and_report(const std::string& deck_path, Report report = Report::all) {
   Diagnostics diagnostics;
   std::optional<CheckedDeck> checked;
   if (std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics))
     if (std::optional<sim::FlightSettings> flight = scenario::flight_settings(*deck, diagnostics);
         flight && !diagnostics.has_errors())
       checked = CheckedDeck{std::move(*deck), std::move(*flight)};
+  if (report == Report::quiet) return checked;
   // At most kMaxDiagnosticsShown (a line of a million commas gave a million errors, 218 MB).
   const std::span<const Diagnostic> shown(diagnostics.items().data(),
                                           std::min(diagnostics.items().size(), kMaxDiagnosticsShown));
@@ -62,7 +67,8 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path) {
 
 }  // namespace
 
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume) {
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume,
+                Ranks& ranks) {
   const std::optional<std::filesystem::path> dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
   if (!dir) {
     say(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
@@ -70,6 +76,12 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
     return kExitUsage;
   }
   const InterruptWatch interrupts;
+  // The other MPI ranks fly their share of a Monte Carlo run's samples and say nothing.
+  if (ranks.rank() != 0) {
+    const std::optional<CheckedDeck> checked = read_and_report(deck_path, Report::quiet);
+    if (!checked) return kExitDeckError;
+    return checked->deck.monte ? run_monte_share(checked->deck, ranks, threads, interrupts.token()) : kExitDone;
+  }
   const std::optional<CheckedDeck> checked = read_and_report(deck_path);
   if (!checked) return kExitDeckError;
   if (resume && !checked->deck.monte) {
@@ -81,14 +93,16 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
     folder.emplace(*dir, resume);
   } catch (const output::OutputFolderRefused& e) {
     say(stderr, "openpost run: {}\n", e.what());
+    if (checked->deck.monte) cancel_monte_shares(ranks);
     return kExitUsage;
   } catch (const std::exception& e) {
     say(stderr, "openpost run: the output folder cannot be written: {}\n", e.what());
+    if (checked->deck.monte) cancel_monte_shares(ranks);
     return kExitOutputFailed;
   }
   try {
     const input::Deck& deck = checked->deck;
-    const int status = deck.monte    ? run_monte(deck, checked->flight, *folder, threads, interrupts.token(), resume)
+    const int status = deck.monte    ? run_monte(deck, checked->flight, *folder, ranks, threads, interrupts.token(), resume)
                        : deck.search ? run_search(deck, *folder, threads, interrupts.token())
                                      : run_trajectory(deck, checked->flight, *folder, interrupts.token());
     folder->publish();

@@ -7,6 +7,8 @@
 
 namespace openpost::app {
 
+class Ranks;
+
 // Exit statuses of DECK.md section 5.
 enum ExitStatus : int {
   kExitDone = 0,
@@ -26,7 +28,9 @@ inline constexpr std::size_t kMaxThreads = 256;
 
 // `threads`: for a search's sensitivities or a Monte Carlo run's samples (0: one per core);
 // `resume`: a Monte Carlo run goes on from the samples a killed or interrupted one finished.
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume);
+// `ranks`: the MPI ranks sharing a Monte Carlo run (ranks.hpp); any other run is rank 0's.
+int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume,
+                Ranks& ranks);
 int check_command(const std::string& deck_path);
 int vars_command(const std::optional<std::string>& word);
 

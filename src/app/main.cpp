@@ -8,10 +8,13 @@
 #include <string>
 
 #include "commands.hpp"
+#include "ranks.hpp"
 #include "openpost/app/version.hpp"
 
 int main(int argc, char** argv) {
   namespace app = openpost::app;
+  // First, before any thread: MPI when launched by mpirun (ranks.hpp).
+  app::Ranks ranks(argc, argv);
   // A closed console (standard output piped into `head`) fails a write instead of ending the
   // program, which then still writes its output files (console.hpp).
   std::signal(SIGPIPE, SIG_IGN);
@@ -49,7 +52,7 @@ int main(int argc, char** argv) {
     return app::kExitUsage;
   }
 
-  if (run->parsed()) return app::run_command(deck, out_dir, threads, resume);
+  if (run->parsed()) return app::run_command(deck, out_dir, threads, resume, ranks);
   if (check->parsed()) return app::check_command(deck);
   if (vars->parsed()) return app::vars_command(word);
   return app::kExitUsage;

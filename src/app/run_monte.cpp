@@ -6,6 +6,7 @@
 #include <chrono>
 #include <fstream>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -25,6 +26,8 @@ namespace openpost::app {
 namespace {
 
 constexpr std::string_view kJournal = "samples.journal.csv";
+// Broadcast by rank 0 instead of the finished samples when it has no output folder.
+constexpr std::size_t kNoRun = static_cast<std::size_t>(-1);
 
 std::string event_text(double event) { return fmt::format("{}", event); }
 
@@ -81,7 +84,7 @@ class MonteProgress {
 }  // namespace
 
 int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const output::OutputFolder& folder,
-              std::size_t threads, const std::stop_token& stop, bool resume) {
+              Ranks& ranks, std::size_t threads, const std::stop_token& stop, bool resume) {
   const input::MonteDefinition definition = input::monte_definition(deck);
   std::vector<std::string> input_headers, output_headers;
   for (const input::Dispersion& d : definition.dispersions)
@@ -91,17 +94,26 @@ int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const
   const std::string columns = output::samples_csv_header(input_headers, output_headers);
 
   std::map<std::size_t, output::SampleRow> rows;
-  if (resume) rows = finished_rows(folder, columns, input_headers.size(), output_headers.size());
-  // The journal: every finished row, appended as it comes (a killed run keeps them all).
-  output::AtomicFile rewritten(folder.staged(kJournal));
-  rewritten.write(columns);
-  for (const auto& [sample, row] : rows) rewritten.write(output::samples_csv_line(row));
-  rewritten.commit();
+  try {
+    if (resume) rows = finished_rows(folder, columns, input_headers.size(), output_headers.size());
+    // The journal: every finished row, appended as it comes (a killed run keeps them all).
+    output::AtomicFile rewritten(folder.staged(kJournal));
+    rewritten.write(columns);
+    for (const auto& [sample, row] : rows) rewritten.write(output::samples_csv_line(row));
+    rewritten.commit();
+  } catch (...) {
+    cancel_monte_shares(ranks);  // the other ranks wait for the samples to fly
+    throw;
+  }
   std::ofstream journal(folder.staged(kJournal), std::ios::app | std::ios::binary);
 
   const std::size_t total = definition.sample_count();
-  say("monte carlo: {} samples of {} dispersed input(s), {} output(s){}{}\n", total, definition.dispersions.size(),
+  std::vector<std::size_t> finished;
+  for (const auto& [sample, row] : rows) finished.push_back(sample);
+  ranks.broadcast(finished);
+  say("monte carlo: {} samples of {} dispersed input(s), {} output(s){}{}{}\n", total, definition.dispersions.size(),
       definition.outputs.size(), definition.retarget ? ", the $SEARCH re-run for each" : "",
+      ranks.size() > 1 ? fmt::format(", on {} MPI ranks", ranks.size()) : "",
       rows.empty() ? "" : fmt::format("; {} already flown (--resume)", rows.size()));
   MonteProgress progress(total, rows.size());
   const std::size_t kept = rows.size();
@@ -109,12 +121,25 @@ int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const
   options.threads = threads;
   options.stop = stop;
   options.already_done = [&](std::size_t sample) { return sample < total && rows.contains(sample); };
-  options.on_sample = [&](output::SampleRow row) {
+  const auto keep = [&](output::SampleRow row) {
     journal << output::samples_csv_line(row) << std::flush;
     progress.sample_done(row.status != "done");
     rows.emplace(row.sample, std::move(row));
   };
-  const bool complete = montecarlo::run_samples(deck, definition, options);
+  // The other ranks' rows, as samples.csv lines.
+  const auto take = [&](const std::string& line) {
+    if (std::optional<output::SampleRow> row = output::parse_samples_csv_line(
+            std::string_view(line).substr(0, line.size() - 1), input_headers.size(), output_headers.size()))
+      keep(std::move(*row));
+  };
+  options.ranks = ranks.size();
+  options.on_sample = [&](output::SampleRow row) {
+    keep(std::move(row));
+    ranks.receive_rows(take, false);
+  };
+  const bool own_complete = montecarlo::run_samples(deck, definition, options);
+  ranks.receive_rows(take, true);
+  const bool complete = own_complete && !stop.stop_requested() && rows.size() == total;
   journal.close();
   if (!journal) throw std::runtime_error(fmt::format("writing {} failed (disk full?)", folder.staged(kJournal).string()));
 
@@ -141,6 +166,29 @@ int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const
   output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
   say("{} ({} this run)\n", summary.reason, sorted.size() - kept);
   return complete ? kExitDone : kExitInterrupted;
+}
+
+int run_monte_share(const input::Deck& deck, Ranks& ranks, std::size_t threads, const std::stop_token& stop) {
+  std::vector<std::size_t> finished;
+  ranks.broadcast(finished);
+  if (finished.size() == 1 && finished.front() == kNoRun) return kExitUsage;
+  const std::set<std::size_t> done(finished.begin(), finished.end());
+  const input::MonteDefinition definition = input::monte_definition(deck);
+  montecarlo::RunOptions options;
+  options.threads = threads;
+  options.stop = stop;
+  options.rank = ranks.rank();
+  options.ranks = ranks.size();
+  options.already_done = [&](std::size_t sample) { return done.contains(sample); };
+  options.on_sample = [&](const output::SampleRow& row) { ranks.send_row(output::samples_csv_line(row)); };
+  const bool complete = montecarlo::run_samples(deck, definition, options);
+  ranks.send_done();
+  return complete ? kExitDone : kExitInterrupted;
+}
+
+void cancel_monte_shares(const Ranks& ranks) {
+  std::vector<std::size_t> no_run{kNoRun};
+  ranks.broadcast(no_run);
 }
 
 }  // namespace openpost::app

@@ -182,3 +182,13 @@ foreach(monte_case threads kill_resume interrupt_resume)
             ${CMAKE_CURRENT_BINARY_DIR}/monte/${monte_case} ${monte_case})
   set_tests_properties(app.monte_${monte_case} PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "${monte_case}: passed")
 endforeach()
+# ... and on any number of MPI ranks (the build has MPI when OpenMPI is installed; CI installs it).
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  add_test(NAME app.monte_mpi_ranks
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monte_runs.sh $<TARGET_FILE:openpost> ${run_decks}/ballistic_footprint_4000.deck
+            ${CMAKE_CURRENT_BINARY_DIR}/monte/mpi_ranks mpi_ranks ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(app.monte_mpi_ranks PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "mpi_ranks: passed")
+else()
+  message(WARNING "openpost: no MPI (apt-get install libopenmpi-dev openmpi-bin): app.monte_mpi_ranks is not built")
+endif()

@@ -4,9 +4,11 @@
 # (SIGINT) and then resumed (--resume) loses no sample, flies none twice, and ends with the files
 # of one uninterrupted run.
 #
-#   monte_runs.sh OPENPOST DECK WORK_DIR CASE      CASE: threads | kill_resume | interrupt_resume
+#   monte_runs.sh OPENPOST DECK WORK_DIR CASE [MPIRUN]
+#
+# CASE: threads | kill_resume | interrupt_resume | mpi_ranks (1 process against mpirun -np 2)
 set -euo pipefail
-openpost=$1 deck=$2 work=$3 case=$4
+openpost=$1 deck=$2 work=$3 case=$4 mpirun=${5:-mpirun}
 rm -rf "$work" && mkdir -p "$work" && cd "$work"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 same() { cmp -s "$1/samples.csv" "$2/samples.csv" && cmp -s "$1/statistics.json" "$2/statistics.json"; }
@@ -18,6 +20,15 @@ case $case in
 threads)
   "$openpost" run "$deck" -o two -j 2 >/dev/null 2>&1 || fail "the 2-thread run failed"
   same one two || fail "1 and 2 threads differ"
+  ;;
+mpi_ranks)
+  # Two ranks on however many cores there are (--oversubscribe), one thread each; as root,
+  # OpenMPI wants to be told it may run.
+  as_root=(); [ "$(id -u)" -eq 0 ] && as_root=(--allow-run-as-root)
+  "$mpirun" "${as_root[@]}" --oversubscribe -np 2 "$openpost" run "$deck" -o ranks -j 1 >out.txt 2>&1 \
+    || fail "mpirun -np 2 failed: $(cat out.txt)"
+  grep -q "on 2 MPI ranks" out.txt || fail "the run was not shared by 2 ranks: $(cat out.txt)"
+  same one ranks || fail "1 process and 2 MPI ranks differ"
   ;;
 kill_resume | interrupt_resume)
   signal=KILL; [ "$case" = interrupt_resume ] && signal=INT
