@@ -41,10 +41,11 @@ enum class Report { all, quiet };
 // Reads and validates the deck, then forms its flight settings (every phase its events can start:
 // scenario/flight_settings.hpp), printing every diagnostic and a count (unless quiet: the other
 // MPI ranks); nullopt on any error.
-std::optional<CheckedDeck> read_and_report(const std::string& deck_path, Report report = Report::all) {
+std::optional<CheckedDeck> read_and_report(const std::string& deck_path, const std::vector<std::string>& overrides,
+                                           Report report = Report::all) {
   Diagnostics diagnostics;
   std::optional<CheckedDeck> checked;
-  if (std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics))
+  if (std::optional<input::Deck> deck = input::read_deck(deck_path, diagnostics, overrides))
     if (std::optional<sim::FlightSettings> flight = scenario::flight_settings(*deck, diagnostics);
         flight && !diagnostics.has_errors())
       checked = CheckedDeck{std::move(*deck), std::move(*flight)};
@@ -67,8 +68,8 @@ std::optional<CheckedDeck> read_and_report(const std::string& deck_path, Report 
 
 }  // namespace
 
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume,
-                Ranks& ranks) {
+int run_command(const std::string& deck_path, const std::vector<std::string>& overrides,
+                const std::optional<std::string>& out_dir, std::size_t threads, bool resume, Ranks& ranks) {
   const std::optional<std::filesystem::path> dir = out_dir ? std::filesystem::path(*out_dir) : default_output_dir(deck_path);
   if (!dir) {
     say(stderr, "openpost run: the deck's name '{}' gives no output folder of its own: give one with -o\n",
@@ -78,11 +79,11 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
   const InterruptWatch interrupts;
   // The other MPI ranks fly their share of a Monte Carlo run's samples and say nothing.
   if (ranks.rank() != 0) {
-    const std::optional<CheckedDeck> checked = read_and_report(deck_path, Report::quiet);
+    const std::optional<CheckedDeck> checked = read_and_report(deck_path, overrides, Report::quiet);
     if (!checked) return kExitDeckError;
     return checked->deck.monte ? run_monte_share(checked->deck, ranks, threads, interrupts.token()) : kExitDone;
   }
-  const std::optional<CheckedDeck> checked = read_and_report(deck_path);
+  const std::optional<CheckedDeck> checked = read_and_report(deck_path, overrides);
   if (!checked) return kExitDeckError;
   if (resume && !checked->deck.monte) {
     say(stderr, "openpost run: --resume goes on with a Monte Carlo run, and {} has no $MONTE\n", deck_path);
@@ -115,8 +116,8 @@ int run_command(const std::string& deck_path, const std::optional<std::string>& 
   }
 }
 
-int check_command(const std::string& deck_path) {
-  const std::optional<CheckedDeck> checked = read_and_report(deck_path);
+int check_command(const std::string& deck_path, const std::vector<std::string>& overrides) {
+  const std::optional<CheckedDeck> checked = read_and_report(deck_path, overrides);
   if (!checked) return kExitDeckError;
   say("{}", summarize(checked->deck));
   return kExitDone;

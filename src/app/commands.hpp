@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace openpost::app {
 
@@ -29,9 +30,10 @@ inline constexpr std::size_t kMaxThreads = 256;
 // `threads`: for a search's sensitivities or a Monte Carlo run's samples (0: one per core);
 // `resume`: a Monte Carlo run goes on from the samples a killed or interrupted one finished.
 // `ranks`: the MPI ranks sharing a Monte Carlo run (ranks.hpp); any other run is rank 0's.
-int run_command(const std::string& deck_path, const std::optional<std::string>& out_dir, std::size_t threads, bool resume,
-                Ranks& ranks);
-int check_command(const std::string& deck_path);
+// `overrides`: --set NAME[@EVENT]=VALUE (input/overrides.hpp).
+int run_command(const std::string& deck_path, const std::vector<std::string>& overrides,
+                const std::optional<std::string>& out_dir, std::size_t threads, bool resume, Ranks& ranks);
+int check_command(const std::string& deck_path, const std::vector<std::string>& overrides);
 int vars_command(const std::optional<std::string>& word);
 
 }  // namespace openpost::app

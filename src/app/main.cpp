@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "commands.hpp"
 #include "ranks.hpp"
@@ -32,12 +33,20 @@ int main(int argc, char** argv) {
                   "threads for a search's perturbed trajectories, 0 to 256 (default 0: one per core; the results do "
                   "not depend on it)")
       ->check(CLI::Range(std::size_t{0}, app::kMaxThreads));
+  std::vector<std::string> overrides;
+  const auto add_set = [&](CLI::App* command) {
+    command->add_option("--set", overrides,
+                        "change an input as the deck would: NAME=VALUE, NAME(i)=VALUE, NAME@EVENT=VALUE (deck units; "
+                        "repeatable)");
+  };
+  add_set(run);
   bool resume = false;
   run->add_flag("--resume", resume,
                 "a $MONTE deck: keep the samples a killed or interrupted run into the output folder finished, and fly the rest");
 
   auto* check = cli.add_subcommand("check", "read and validate a deck only");
   check->add_option("DECK", deck, "the input deck (*.deck)")->required();
+  add_set(check);
 
   std::optional<std::string> word;
   auto* vars = cli.add_subcommand("vars", "the variable dictionary: name, unit, meaning");
@@ -52,8 +61,8 @@ int main(int argc, char** argv) {
     return app::kExitUsage;
   }
 
-  if (run->parsed()) return app::run_command(deck, out_dir, threads, resume, ranks);
-  if (check->parsed()) return app::check_command(deck);
+  if (run->parsed()) return app::run_command(deck, overrides, out_dir, threads, resume, ranks);
+  if (check->parsed()) return app::check_command(deck, overrides);
   if (vars->parsed()) return app::vars_command(word);
   return app::kExitUsage;
 }

@@ -162,6 +162,7 @@ int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const
   summary.reason = fmt::format("{} of {} samples flown{}: {}", sorted.size(), total,
                                complete ? "" : " (interrupted: --resume flies the rest)", counts.empty() ? "none" : counts);
   summary.deck = deck.path;
+  summary.overrides = deck.overrides;
   summary.units = deck.units;
   output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
   say("{} ({} this run)\n", summary.reason, sorted.size() - kept);

@@ -153,6 +153,7 @@ void write_interrupted_summary(const input::Deck& deck, const input::SearchDefin
   summary.status = output::RunStatus::interrupted;
   summary.reason = fmt::format("the search was {}; the last iterate's trajectory was not flown", result.reason);
   summary.deck = deck.path;
+  summary.overrides = deck.overrides;
   summary.units = deck.units;
   output::SearchRecord record;
   record.method = definition.method;

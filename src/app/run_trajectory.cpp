@@ -86,6 +86,7 @@ output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& 
                                                                : output::RunStatus::aborted;
   summary.reason = result.failure ? fmt::format("{}: {}", result.failure->id, result.reason) : result.reason;
   summary.deck = deck.path;
+  summary.overrides = deck.overrides;
   summary.units = deck.units;
   summary.clamped_lookups = result.clamp_counts;
   for (const sim::EventOccurrence& e : result.events) {

@@ -19,6 +19,7 @@ openpost_add_domain(input
     monte_check.cpp
     monte_definition.cpp
     search_definition.cpp
+    overrides.cpp
     deck_reader.cpp
     deck_writer.cpp
     environment_settings.cpp

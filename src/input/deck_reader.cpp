@@ -10,32 +10,37 @@
 #include "deck_builder.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/input/namelist.hpp"
+#include "openpost/input/overrides.hpp"
 
 namespace openpost::input {
 
 namespace {
 
-std::optional<Deck> parse_bind_build(std::string_view text, const std::string& path, Diagnostics& out) {
+std::optional<Deck> parse_bind_build(std::string_view text, const std::string& path,
+                                     std::span<const std::string> overrides, Diagnostics& out) {
   const std::size_t errors_before = out.error_count();
-  const NamelistFile file = parse_namelist(text, path, out);
+  NamelistFile file = parse_namelist(text, path, out);
+  apply_overrides(file, overrides, out);
   // After a syntax error, recovery may have cut groups short or skipped values: binding them
   // would mostly report consequences, so the reader stops at the syntax (all of it reported).
   if (out.error_count() != errors_before) return std::nullopt;
   const UnitSystem units = declared_units(file);
   std::optional<Deck> deck = build_deck(bind_groups(file, units, out), units, path, out);
   if (out.error_count() != errors_before) return std::nullopt;
+  deck->overrides.assign(overrides.begin(), overrides.end());
   return deck;
 }
 
 }  // namespace
 
-std::optional<Deck> read_deck_text(std::string_view text, const std::string& path, Diagnostics& out) {
-  std::optional<Deck> deck = parse_bind_build(text, path, out);
+std::optional<Deck> read_deck_text(std::string_view text, const std::string& path, Diagnostics& out,
+                                   std::span<const std::string> overrides) {
+  std::optional<Deck> deck = parse_bind_build(text, path, overrides, out);
   out.sort_by_location();
   return deck;
 }
 
-std::optional<Deck> read_deck(const std::string& path, Diagnostics& out) {
+std::optional<Deck> read_deck(const std::string& path, Diagnostics& out, std::span<const std::string> overrides) {
   std::error_code ec;
   // A folder opens as an empty stream on Linux: say what it is (it said "no $GENDAT group").
   const bool folder = std::filesystem::is_directory(path, ec);
@@ -58,7 +63,7 @@ std::optional<Deck> read_deck(const std::string& path, Diagnostics& out) {
     out.add(std::move(d));
     return std::nullopt;
   }
-  return read_deck_text(text, path, out);
+  return read_deck_text(text, path, out, overrides);
 }
 
 }  // namespace openpost::input

@@ -66,6 +66,7 @@ std::string summary_json(const RunSummary& summary) {
   out["status"] = status_word(summary.status);
   out["reason"] = summary.reason;
   out["deck"] = summary.deck;
+  if (!summary.overrides.empty()) out["overrides"] = summary.overrides;
   out["units"] = summary.units == UnitSystem::english ? "ENGLISH" : "METRIC";
   out["events"] = ordered_json::array();
   for (const EventRecord& e : summary.events)

@@ -109,6 +109,7 @@ struct DeckTable {
 
 struct Deck {
   std::string path;
+  std::vector<std::string> overrides;  // the command line's --set changes it was read with
   UnitSystem units = UnitSystem::metric;
   std::vector<Phase> phases;  // phases[0] starts at the first event
   std::vector<DeckTable> tables;

@@ -122,6 +122,8 @@ inline constexpr MessageSpec kSearchNoMasterVariable{
     "SEARCH_NO_MASTER_VARIABLE", S::error,
     "every INDVR is a segment's control (INDSEG > 0) and no segment target varies (TGTVAR): the master problem has "
     "no variable"};
+// ---- command-line overrides (--set)
+inline constexpr MessageSpec kOverrideInvalid{"OVERRIDE_INVALID", S::error, "--set cannot change the deck: {}"};
 // ---- Monte Carlo ($MONTE)
 inline constexpr MessageSpec kMonteNoDispersion{"MONTE_NO_DISPERSION", S::error, "the $MONTE disperses no input (DISVR)"};
 inline constexpr MessageSpec kMonteNoOutput{"MONTE_NO_OUTPUT", S::error, "the $MONTE records no variable (MCVR)"};
@@ -161,7 +163,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kSearchSegmentNotSquare, kSearchNoMasterVariable, kSearchValueOutOfRange, kSearchPerturbationNotPositive,
     kMonteNoDispersion, kMonteNoOutput, kMonteNoSuchEvent, kMonteIncomplete, kMonteBoundsCrossed,
     kMonteValueOutOfRange, kMonteNoNominal, kMonteInputNotAtEvent, kMonteDispersedTwice, kMonteCorrelation,
-    kMonteRetargetNoSearch, kMonteTooManySamples,
+    kMonteRetargetNoSearch, kMonteTooManySamples, kOverrideInvalid,
 });
 
 }  // namespace openpost::input::messages

@@ -60,6 +60,7 @@ struct RunSummary {
   RunStatus status = RunStatus::done;
   std::string reason;  // why the run ended: "final event 100 at 30 s", "ALTMIN reached at ..."
   std::string deck;
+  std::vector<std::string> overrides;  // --set NAME[@EVENT]=VALUE, as given
   UnitSystem units = UnitSystem::metric;
   std::vector<EventRecord> events;
   std::optional<SearchRecord> search;
