@@ -192,3 +192,8 @@ if(MPI_CXX_FOUND)
 else()
   message(WARNING "openpost: no MPI (apt-get install libopenmpi-dev openmpi-bin): app.monte_mpi_ranks is not built")
 endif()
+# The Monte Carlo examples run from the command line: a dispersed footprint and a sweep.
+openpost_cli_test(run_example_ballistic_dispersion 0 "1000 of 1000 samples flown: 1000 done" run
+  ${PROJECT_SOURCE_DIR}/examples/ballistic_dispersion.deck -o ${run_dir}/ballistic_dispersion)
+openpost_cli_test(run_example_ballistic_sweep 0 "45 of 45 samples flown: 45 done" run
+  ${PROJECT_SOURCE_DIR}/examples/ballistic_sweep.deck -o ${run_dir}/ballistic_sweep)

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <mutex>
 
@@ -23,17 +24,18 @@
 namespace openpost::montecarlo {
 namespace {
 
-input::Deck footprint_deck() {
+// A deck of tests/decks/run.
+input::Deck run_deck(std::string_view name) {
   Diagnostics diagnostics;
   std::optional<input::Deck> deck =
-      input::read_deck(std::string(OPENPOST_TEST_DECKS_DIR) + "/run/ballistic_footprint_4000.deck", diagnostics);
+      input::read_deck((std::filesystem::path(OPENPOST_TEST_DECKS_DIR) / "run" / name).string(), diagnostics);
   for (const Diagnostic& d : diagnostics.items()) ADD_FAILURE() << format_diagnostic(d);
-  if (!deck) throw std::runtime_error("the footprint deck does not read");
+  if (!deck) throw std::runtime_error("a test deck does not read");
   return std::move(*deck);
 }
 
 TEST(Dispersion, ImpactStatisticsMatchLinearCovariancePropagation) {
-  const input::Deck deck = footprint_deck();
+  const input::Deck deck = run_deck("ballistic_footprint_4000.deck");
   const input::MonteDefinition m = input::monte_definition(deck);
   ASSERT_EQ(m.sample_count(), 4000u);
   const std::size_t n_in = m.dispersions.size();
@@ -87,6 +89,32 @@ TEST(Dispersion, ImpactStatisticsMatchLinearCovariancePropagation) {
   // The footprint: one ellipse of the impact's latitude and longitude.
   ASSERT_EQ(s.ellipses.size(), 1u);
   EXPECT_GT(s.ellipses[0].semi_major, s.ellipses[0].semi_minor);
+}
+
+// RETARG: each sample's own search. The burn that raises a dispersed orbit's apogee to the
+// geostationary radius differs from sample to sample, and every sample still meets the target to
+// its tolerance (DEPTL = 1 m): the closed loop removes the dispersion the open loop would leave.
+TEST(Dispersion, RetargetedSamplesEachMeetTheSearchsTarget) {
+  const std::optional<input::Deck> deck = run_deck("transfer_burn_retarget.deck");
+  const input::MonteDefinition m = input::monte_definition(*deck);
+  ASSERT_TRUE(m.retarget);
+  std::vector<output::SampleRow> rows;
+  std::mutex lock;
+  RunOptions options;
+  options.on_sample = [&](output::SampleRow row) {
+    const std::scoped_lock guard(lock);
+    rows.push_back(std::move(row));
+  };
+  ASSERT_TRUE(run_samples(*deck, m, options));
+  ASSERT_EQ(rows.size(), 20u);
+  double least = 1e300, most = 0.0;
+  for (const output::SampleRow& row : rows) {
+    EXPECT_EQ(row.status, "done") << row.sample << ": " << row.reason;
+    EXPECT_GE(row.outputs[0], 35786033.0 - 1.0) << "ALTA at the burn, sample " << row.sample;
+    least = std::min(least, row.outputs[1]);
+    most = std::max(most, row.outputs[1]);
+  }
+  EXPECT_GT(most - least, 0.5);  // m/s: each sample's own burn
 }
 
 }  // namespace
