@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "openpost/input/monte_definition.hpp"
+
 namespace openpost::app {
 
 namespace {
@@ -36,9 +38,15 @@ std::string event_line(const input::Phase& phase, bool first, UnitSystem units) 
 }  // namespace
 
 std::string summarize(const input::Deck& deck) {
-  std::string out = fmt::format("{}: valid. Units {}; {} event(s), {} table(s), {}.\n", deck.path,
+  std::string monte;
+  if (deck.monte) {
+    const input::MonteDefinition m = input::monte_definition(deck);
+    monte = fmt::format(", Monte Carlo: {} sample(s) of {} dispersed input(s){}", m.sample_count(), m.dispersions.size(),
+                        m.retarget ? ", each re-targeted" : "");
+  }
+  std::string out = fmt::format("{}: valid. Units {}; {} event(s), {} table(s), {}{}.\n", deck.path,
                                 deck.units == UnitSystem::english ? "ENGLISH" : "METRIC", deck.phases.size(),
-                                deck.tables.size(), deck.search ? "a $SEARCH problem" : "no search");
+                                deck.tables.size(), deck.search ? "a $SEARCH problem" : "no search", monte);
   const double final_event = *deck.phases.front().inputs.real(input_id("FESN"));
   for (std::size_t k = 0; k < deck.phases.size(); ++k) {
     const input::Phase& p = deck.phases[k];

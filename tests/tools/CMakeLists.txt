@@ -188,7 +188,11 @@ if(MPI_CXX_FOUND)
   add_test(NAME app.monte_mpi_ranks
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/monte_runs.sh $<TARGET_FILE:openpost> ${run_decks}/ballistic_footprint_4000.deck
             ${CMAKE_CURRENT_BINARY_DIR}/monte/mpi_ranks mpi_ranks ${MPIEXEC_EXECUTABLE})
-  set_tests_properties(app.monte_mpi_ranks PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "mpi_ranks: passed")
+  set_tests_properties(app.monte_mpi_ranks PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "mpi_ranks: passed"
+    # Under the asan preset: OpenMPI's plugins leave allocations past MPI_Finalize and are unloaded
+    # before LeakSanitizer looks (no library name to suppress them by); the leak check of the same
+    # Monte Carlo code in one process is app.monte_threads'.
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 else()
   message(WARNING "openpost: no MPI (apt-get install libopenmpi-dev openmpi-bin): app.monte_mpi_ranks is not built")
 endif()
