@@ -33,16 +33,16 @@ void check_events(const std::vector<EventSpec>& events) {
 }  // namespace
 
 EventSchedule::EventSchedule(std::vector<EventSpec> events, double final_event_number)
-    : events_(std::move(events)) {
-  check_events(events_);
-  const auto final_it = std::find_if(events_.begin(), events_.end(),
+    : events_(std::make_shared<const std::vector<EventSpec>>(std::move(events))) {
+  check_events(*events_);
+  const auto final_it = std::find_if(events_->begin(), events_->end(),
                                      [&](const EventSpec& e) { return e.number == final_event_number; });
-  if (final_it == events_.end())
+  if (final_it == events_->end())
     throw std::invalid_argument(fmt::format("event schedule: FESN = {} is not an event number", final_event_number));
-  final_ = static_cast<std::size_t>(final_it - events_.begin());
+  final_ = static_cast<std::size_t>(final_it - events_->begin());
 
-  state_.assign(events_.size(), EventState::waiting);
-  occurrences_.assign(events_.size(), 0);
+  state_.assign(events_->size(), EventState::waiting);
+  occurrences_.assign(events_->size(), 0);
 
   // The initial event occurs at t0 and begins the first phase; a problem has "a minimum of two
   // events--an initial event and a final event" (manual p. VI-2).
@@ -67,21 +67,21 @@ OccurrenceEffects EventSchedule::occur(std::size_t index) {
   OccurrenceEffects effects;
   history_.push_back(index);
   ++occurrences_[index];
-  const EventSpec& e = events_[index];
+  const EventSpec& e = (*events_)[index];
   switch (e.kind) {
     case EventKind::primary:
       // "The occurrence of a primary event will nullify the secondary events associated with the
       // previous primary event if they have not already occurred" (p. VI-2).
       state_[index] = EventState::occurred;
-      for (std::size_t j = 0; j < events_.size(); ++j)
-        if (events_[j].kind == EventKind::secondary && state_[j] == EventState::monitored) cancel(j, effects);
+      for (std::size_t j = 0; j < events_->size(); ++j)
+        if ((*events_)[j].kind == EventKind::secondary && state_[j] == EventState::monitored) cancel(j, effects);
       if (index != final_ && status_ == ScheduleStatus::running) start_after_primary(index, &effects);
       break;
     case EventKind::secondary:
       // "The event that occurs will cancel all secondary events with smaller event numbers" (p. VI-3).
       state_[index] = EventState::occurred;
       for (std::size_t j = 0; j < index; ++j)
-        if (events_[j].kind == EventKind::secondary && state_[j] == EventState::monitored) cancel(j, effects);
+        if ((*events_)[j].kind == EventKind::secondary && state_[j] == EventState::monitored) cancel(j, effects);
       break;
     case EventKind::roving:
       state_[index] = EventState::occurred;
@@ -99,27 +99,27 @@ OccurrenceEffects EventSchedule::occur(std::size_t index) {
 }
 
 void EventSchedule::retarget(std::vector<EventSpec> events) {
-  bool same = events.size() == events_.size();
+  bool same = events.size() == size();
   for (std::size_t j = 0; same && j < events.size(); ++j)
-    same = events[j].number == events_[j].number && events[j].kind == events_[j].kind &&
-           events[j].values.size() == events_[j].values.size();
+    same = events[j].number == spec(j).number && events[j].kind == spec(j).kind &&
+           events[j].values.size() == spec(j).values.size();
   if (!same) throw std::invalid_argument("event schedule: retargeted with other events");
-  events_ = std::move(events);
+  events_ = std::make_shared<const std::vector<EventSpec>>(std::move(events));
   rebuild_monitored();
 }
 
 std::vector<std::size_t> EventSchedule::unreachable() const {
   // The primary event whose occurrence ends the problem (the final event itself), or cancels a
   // secondary final event; nothing that depends on it can occur.
-  std::size_t last = events_.size();
-  if (events_[final_].kind == EventKind::primary) {
+  std::size_t last = events_->size();
+  if ((*events_)[final_].kind == EventKind::primary) {
     last = final_;
-  } else if (events_[final_].kind == EventKind::secondary) {
-    for (std::size_t j = final_ + 1; j < events_.size() && last == events_.size(); ++j)
-      if (events_[j].kind == EventKind::primary) last = j;
+  } else if ((*events_)[final_].kind == EventKind::secondary) {
+    for (std::size_t j = final_ + 1; j < events_->size() && last == events_->size(); ++j)
+      if ((*events_)[j].kind == EventKind::primary) last = j;
   }
   std::vector<std::size_t> out;
-  for (std::size_t j = last + 1; j < events_.size(); ++j) out.push_back(j);
+  for (std::size_t j = last + 1; j < events_->size(); ++j) out.push_back(j);
   return out;
 }
 
@@ -140,9 +140,9 @@ void EventSchedule::start_after_primary(std::size_t primary, OccurrenceEffects* 
   // preceding primary event: the secondary events of its interval and the roving events that
   // "can occur any time after the occurrence of all primary events with smaller event numbers".
   // Then "the next primary event is monitored" (p. VI-3).
-  for (std::size_t j = primary + 1; j < events_.size(); ++j) {
+  for (std::size_t j = primary + 1; j < events_->size(); ++j) {
     start(j, effects);
-    if (events_[j].kind == EventKind::primary) break;
+    if ((*events_)[j].kind == EventKind::primary) break;
   }
 }
 
@@ -155,9 +155,9 @@ void EventSchedule::cancel(std::size_t index, OccurrenceEffects& effects) {
 void EventSchedule::rebuild_monitored() {
   monitored_.clear();
   if (status_ != ScheduleStatus::running) return;
-  for (std::size_t j = 0; j < events_.size(); ++j) {
+  for (std::size_t j = 0; j < events_->size(); ++j) {
     if (state_[j] != EventState::monitored) continue;
-    const EventSpec& e = events_[j];
+    const EventSpec& e = (*events_)[j];
     const std::size_t k = e.kind == EventKind::repeating ? occurrences_[j] : 0;
     monitored_.push_back(Monitored{j, e.values[k], e.tolerance, e.direction, e.criterion, k});
   }

@@ -38,15 +38,39 @@ const std::optional<Scalar>& default_of(InputId id) {
   return defaults[static_cast<std::size_t>(id)];
 }
 
+// As in a NAMELIST read, a group that sets some elements of an array keeps the others.
+void fill_unset_elements(std::shared_ptr<const InputValue>& own, const InputValue& carried) {
+  const std::vector<std::optional<Scalar>>& mine = own->elements;
+  const std::vector<std::optional<Scalar>>& theirs = carried.elements;
+  bool complete = mine.size() >= theirs.size();
+  for (std::size_t e = 0; e < theirs.size() && complete; ++e) complete = !theirs[e] || mine[e];
+  if (complete) return;
+  auto filled = std::make_shared<InputValue>(*own);
+  if (filled->elements.size() < theirs.size()) filled->elements.resize(theirs.size());
+  for (std::size_t e = 0; e < theirs.size(); ++e)
+    if (!filled->elements[e]) filled->elements[e] = theirs[e];
+  own = std::move(filled);
+}
+
 }  // namespace
 
 std::size_t InputValue::set_count() const {
   return static_cast<std::size_t>(std::count_if(elements.begin(), elements.end(), [](const auto& e) { return e.has_value(); }));
 }
 
-InputSet::InputSet() : values_(all_inputs().size()), set_here_(all_inputs().size(), false) {}
+std::vector<InputSet::Entry>::const_iterator InputSet::lower_bound(InputId id) const {
+  return std::lower_bound(entries_.begin(), entries_.end(), id, [](const Entry& e, InputId x) { return e.id < x; });
+}
 
-const InputValue* InputSet::find(InputId id) const { return values_[index(id)].get(); }
+const InputValue* InputSet::find(InputId id) const {
+  const auto it = lower_bound(id);
+  return it != entries_.end() && it->id == id ? it->value.get() : nullptr;
+}
+
+bool InputSet::set_here(InputId id) const {
+  const auto it = lower_bound(id);
+  return it != entries_.end() && it->id == id && it->set_here;
+}
 
 std::size_t InputSet::element_count(InputId id) const {
   const InputValue* v = find(id);
@@ -119,12 +143,15 @@ Dimension InputSet::dimension_of(InputId id, std::size_t element) const {
 }
 
 bool InputSet::same_as(const InputSet& other) const {
-  if (set_here_ != other.set_here_) return false;
-  for (std::size_t i = 0; i < values_.size(); ++i) {
-    const InputValue* a = values_[i].get();
-    const InputValue* b = other.values_[i].get();
+  if (entries_.size() != other.entries_.size()) return false;
+  for (std::size_t i = 0; i < entries_.size(); ++i) {
+    const Entry& x = entries_[i];
+    const Entry& y = other.entries_[i];
+    if (x.id != y.id || x.set_here != y.set_here) return false;
+    const InputValue* a = x.value.get();
+    const InputValue* b = y.value.get();
     if (a == b) continue;
-    if (!a || !b || a->elements != b->elements || a->loc.file != b->loc.file || a->loc.line != b->loc.line ||
+    if (a->elements != b->elements || a->loc.file != b->loc.file || a->loc.line != b->loc.line ||
         a->loc.column != b->loc.column)
       return false;
   }
@@ -132,29 +159,31 @@ bool InputSet::same_as(const InputSet& other) const {
 }
 
 void InputSet::set(InputId id, InputValue value) {
-  values_[index(id)] = std::make_shared<const InputValue>(std::move(value));
-  set_here_[index(id)] = true;
+  auto it = entries_.begin() + (lower_bound(id) - entries_.cbegin());
+  if (it == entries_.end() || it->id != id) it = entries_.insert(it, Entry{.id = id, .set_here = true, .value = {}});
+  it->set_here = true;
+  it->value = std::make_shared<const InputValue>(std::move(value));
 }
 
 void InputSet::carry(const InputSet& previous) {
-  for (std::size_t i = 0; i < values_.size(); ++i) {
-    if (!previous.values_[i] || all_inputs()[i].scope == Scope::event) continue;
-    if (!set_here_[i]) {
-      values_[i] = previous.values_[i];
-      continue;
+  std::vector<Entry> merged;
+  merged.reserve(entries_.size() + previous.entries_.size());
+  auto mine = entries_.begin();
+  for (const Entry& theirs : previous.entries_) {
+    for (; mine != entries_.end() && mine->id < theirs.id; ++mine) merged.push_back(std::move(*mine));
+    const bool here = mine != entries_.end() && mine->id == theirs.id;
+    if (input_spec(theirs.id).scope != Scope::event) {
+      if (!here || !mine->set_here) {
+        merged.push_back(Entry{.id = theirs.id, .set_here = false, .value = theirs.value});
+        if (here) ++mine;
+        continue;
+      }
+      fill_unset_elements(mine->value, *theirs.value);
     }
-    // As in a NAMELIST read, a group that sets some elements of an array keeps the others.
-    const std::vector<std::optional<Scalar>>& mine = values_[i]->elements;
-    const std::vector<std::optional<Scalar>>& theirs = previous.values_[i]->elements;
-    bool complete = mine.size() >= theirs.size();
-    for (std::size_t e = 0; e < theirs.size() && complete; ++e) complete = !theirs[e] || mine[e];
-    if (complete) continue;
-    auto merged = std::make_shared<InputValue>(*values_[i]);
-    if (merged->elements.size() < theirs.size()) merged->elements.resize(theirs.size());
-    for (std::size_t e = 0; e < theirs.size(); ++e)
-      if (!merged->elements[e]) merged->elements[e] = theirs[e];
-    values_[i] = std::move(merged);
+    if (here) merged.push_back(std::move(*mine++));
   }
+  for (; mine != entries_.end(); ++mine) merged.push_back(std::move(*mine));
+  entries_ = std::move(merged);
 }
 
 const DeckTable* Deck::find_table(std::string_view name) const {

@@ -88,6 +88,7 @@ class FlightBuilder {
     if (phases_.front()) initial_state(*phases_.front());
     explore(events::EventSchedule(std::move(specs), flight_.final_event_number));
     if (out_.error_count() > errors_before) return std::nullopt;
+    flight_.phases.reserve(phases_.size());
     for (std::optional<sim::PhaseSettings>& phase : phases_) flight_.phases.push_back(std::move(*phase));
     return std::move(flight_);
   }
@@ -141,12 +142,20 @@ class FlightBuilder {
   }
 
   // The schedule's state, a repeating event's occurrences counted to two: a third occurrence
-  // meets the phases of the second again.
+  // meets the phases of the second again. Each event's state and count is one code, and runs of
+  // equal codes are kept as (code, length): a chain of events, occurred up to one and waiting
+  // after it, is a few numbers (one per event made the states of 10 000 events 800 MB).
   static std::vector<std::uint32_t> key_of(const events::EventSchedule& schedule, std::size_t phase) {
     std::vector<std::uint32_t> key{static_cast<std::uint32_t>(phase)};
     for (std::size_t i = 0; i < schedule.size(); ++i) {
-      key.push_back(static_cast<std::uint32_t>(schedule.state(i)));
-      key.push_back(static_cast<std::uint32_t>(std::min<std::size_t>(schedule.occurrences(i), 2)));
+      const auto code = static_cast<std::uint32_t>(static_cast<std::size_t>(schedule.state(i)) * 3 +
+                                                   std::min<std::size_t>(schedule.occurrences(i), 2));
+      if (key.size() > 1 && key[key.size() - 2] == code) {
+        ++key.back();
+      } else {
+        key.push_back(code);
+        key.push_back(1);
+      }
     }
     return key;
   }

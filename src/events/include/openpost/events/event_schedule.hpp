@@ -16,6 +16,7 @@
 // * Any number of events may be monitored at once (POST: at most ten).
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -74,8 +75,8 @@ class EventSchedule {
   [[nodiscard]] ScheduleStatus status() const { return status_; }
   [[nodiscard]] bool finished() const { return status_ == ScheduleStatus::finished; }
 
-  [[nodiscard]] std::size_t size() const { return events_.size(); }
-  [[nodiscard]] const EventSpec& spec(std::size_t index) const { return events_.at(index); }
+  [[nodiscard]] std::size_t size() const { return events_->size(); }
+  [[nodiscard]] const EventSpec& spec(std::size_t index) const { return events_->at(index); }
   [[nodiscard]] EventState state(std::size_t index) const { return state_.at(index); }
   [[nodiscard]] std::size_t occurrences(std::size_t index) const { return occurrences_.at(index); }
   [[nodiscard]] std::size_t final_index() const { return final_; }
@@ -104,7 +105,9 @@ class EventSchedule {
   void cancel(std::size_t index, OccurrenceEffects& effects);
   void rebuild_monitored();
 
-  std::vector<EventSpec> events_;
+  // Shared, never changed (retarget() replaces them): a copy of a schedule (a flight's checkpoint,
+  // each order of events `check` explores) copies what has occurred, not the events' specs.
+  std::shared_ptr<const std::vector<EventSpec>> events_;
   std::vector<EventState> state_;
   std::vector<std::size_t> occurrences_;
   std::vector<std::size_t> history_;

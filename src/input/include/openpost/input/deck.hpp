@@ -38,14 +38,12 @@ struct InputValue {
 // The inputs in force in one phase (or one $SEARCH / $TABLE group).
 class InputSet {
  public:
-  InputSet();
-
   [[nodiscard]] const InputValue* find(InputId id) const;
   [[nodiscard]] bool has(InputId id) const { return find(id) != nullptr; }
   // How many elements the input holds (the highest set, for an array); 0 when absent.
   [[nodiscard]] std::size_t element_count(InputId id) const;
   // Whether the group of this phase set it (false: carried over, or absent).
-  [[nodiscard]] bool set_here(InputId id) const { return set_here_[index(id)]; }
+  [[nodiscard]] bool set_here(InputId id) const;
 
   // Element `element` (1-based) of a real input in SI: its value, or the schema's default
   // (in METRIC units), or nullopt.
@@ -77,15 +75,21 @@ class InputSet {
   void carry(const InputSet& previous);
 
  private:
-  static std::size_t index(InputId id) { return static_cast<std::size_t>(id); }
+  // An input present, its value shared, never changed once set: copying a set (every phase start
+  // carries one) copies pointers, not the values, their elements and source locations.
+  struct Entry {
+    InputId id{};
+    bool set_here = false;
+    std::shared_ptr<const InputValue> value;
+  };
+  [[nodiscard]] std::vector<Entry>::const_iterator lower_bound(InputId id) const;
   template <typename T>
   [[nodiscard]] std::optional<T> typed(InputId id, std::size_t element) const;
   template <typename T>
   [[nodiscard]] T typed_or_default(InputId id, std::size_t element) const;
-  // Shared, never changed once set: copying a set (every phase start carries one) copies
-  // pointers, not the values, their elements and source locations.
-  std::vector<std::shared_ptr<const InputValue>> values_;
-  std::vector<bool> set_here_;
+  // The inputs present, by id: a group sets a few of the schema's hundreds (a slot for each made
+  // an empty $GENDAT cost 15 kB, 300 000 of them 4.8 GB; issue 24).
+  std::vector<Entry> entries_;
 };
 
 enum class EventType { primary, secondary, roving, repeating };
