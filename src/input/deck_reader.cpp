@@ -8,6 +8,7 @@
 
 #include "bind.hpp"
 #include "deck_builder.hpp"
+#include "openpost/core/text.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/input/namelist.hpp"
 #include "openpost/input/overrides.hpp"
@@ -62,6 +63,13 @@ std::optional<Deck> read_deck(const std::string& path, Diagnostics& out, std::sp
     d.expected = "a deck of at most 16 MiB";
     out.add(std::move(d));
     return std::nullopt;
+  }
+  // A Latin-1 file name, say: the deck is read and flown, and summary.json names it as best it can.
+  if (first_invalid_utf8(path) != std::string::npos) {
+    Diagnostic d = make_diagnostic(messages::kDeckPathNotUtf8);
+    d.loc.file = path;
+    d.expected = "a file name in UTF-8";
+    out.add(std::move(d));
   }
   return read_deck_text(text, path, out, overrides);
 }

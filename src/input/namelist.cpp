@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "namelist_lexer.hpp"
+#include "openpost/core/text.hpp"
 #include "openpost/input/syntax_messages.hpp"
 
 namespace openpost::input {
@@ -289,6 +290,19 @@ class Parser {
            k == TokenKind::repeat;
   }
 
+  // Whether a string is UTF-8 text, as the names and text of the outputs must be; if not, reports
+  // its first byte that is not, at that byte's column.
+  bool utf8_string(const Group& g, const Assignment& a, const Token& t) {
+    const std::size_t bad = first_invalid_utf8(t.text);
+    if (bad == std::string_view::npos) return true;
+    Token at = t;
+    for (std::size_t k = 0; k < bad; ++k)  // columns count characters, as the lexer's do
+      if ((static_cast<unsigned char>(t.text[k]) & 0xC0U) != 0x80U) ++at.column;
+    out_.add(diagnostic(at, kSyntaxStringNotUtf8, kSyntaxStringNotUtf8Expected, assignment_path(g, a), shown(t.text),
+                        static_cast<unsigned char>(t.text[bad])));
+    return false;
+  }
+
   // One value, with its repeat count if any. Reads at least one token.
   bool parse_value(const Group& g, Assignment& a) {
     const Token first = peek();
@@ -310,6 +324,7 @@ class Parser {
         v.number = t.number;
         break;
       case TokenKind::string:
+        if (!utf8_string(g, a, t)) return false;
         v.kind = Value::Kind::string;
         v.text = unquote(t.text);
         break;

@@ -6,6 +6,7 @@
 #include <string>
 #include <system_error>
 
+#include "openpost/core/text.hpp"
 #include "openpost/input/syntax_messages.hpp"
 
 namespace openpost::input::detail {
@@ -135,20 +136,6 @@ std::size_t Lexer::terminator_length(std::size_t k) const {
   return c == '$' && !is_letter(at(k + 1)) ? 1 : 0;
 }
 
-// The length of the UTF-8 sequence at `k` when it is a valid one of 2 to 4 bytes, else 1.
-std::size_t Lexer::utf8_length(std::size_t k) const {
-  const auto lead = static_cast<unsigned char>(s_[k]);
-  std::size_t n = 1;
-  if (lead >= 0xC2 && lead <= 0xDF) n = 2;
-  if (lead >= 0xE0 && lead <= 0xEF) n = 3;
-  if (lead >= 0xF0 && lead <= 0xF4) n = 4;
-  if (k + n > s_.size()) return 1;
-  for (std::size_t j = 1; j < n; ++j) {
-    if ((static_cast<unsigned char>(s_[k + j]) & 0xC0U) != 0x80U) return 1;
-  }
-  return n;
-}
-
 // Everything up to the next opener (comments skipped) is one run; its token shows the first line.
 Token Lexer::lex_stray_text() {
   Token t = start(terminator_length(i_) > 0 ? TokenKind::stray_end : TokenKind::stray_text);
@@ -205,8 +192,9 @@ Token Lexer::lex_word() {
   for (std::size_t k = 0; k < n; ++k) {
     if (!is_word_char(word[k])) {
       step(k);  // the token is the bad character itself, so that its column is exact
-      const Token t = error(start(TokenKind::error), utf8_length(i_), kSyntaxBadCharacter,
-                            kSyntaxBadCharacterExpected);
+      // The character, or a byte that is not UTF-8 on its own.
+      const Token t = error(start(TokenKind::error), std::max<std::size_t>(utf8_sequence_length(s_.substr(i_)), 1),
+                            kSyntaxBadCharacter, kSyntaxBadCharacterExpected);
       while (i_ < s_.size() && !is_delimiter(s_[i_])) step();
       return t;
     }

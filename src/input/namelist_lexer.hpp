@@ -63,7 +63,6 @@ class Lexer {
   std::size_t name_length(std::size_t from) const;
   std::size_t opener_length(std::size_t k) const;
   std::size_t terminator_length(std::size_t k) const;
-  std::size_t utf8_length(std::size_t k) const;
   Token lex_stray_text();
   Token lex_in_group(char c);
   Token lex_string(char quote);

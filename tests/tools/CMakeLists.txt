@@ -128,6 +128,13 @@ string(REPEAT "," 200000 commas)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/commas.deck "$GENDAT\n  PRNT = ${commas}\n$END\n")
 openpost_cli_test(check_errors_shown_bounded 2 "\\.\\.\\. and 199900 more not shown\n[^\n]*commas.deck: 200000 error\\(s\\)"
   check ${CMAKE_CURRENT_BINARY_DIR}/commas.deck)
+# Issue 24 defect 3: a string that is not UTF-8 is refused at its byte; a deck file named in
+# Latin-1 is flown, with a warning, and its summary.json is written.
+openpost_cli_test(check_string_not_utf8 2
+  "string_not_utf8.deck:5:15: error: \\$GENDAT / CDT\\(2\\): string 'CD\\\\xFF' is not UTF-8 text \\(byte 0xFF\\) \\[SYNTAX_STRING_NOT_UTF8\\]"
+  check ${PROJECT_SOURCE_DIR}/tests/decks/bad/syntax/string_not_utf8.deck)
+add_test(NAME app.run_deck_path_not_utf8
+  COMMAND ${OPENPOST_BASH} -c "d='${run_dir}/latin1' && deck=\"$d/caf$(printf '\\351').deck\" && rm -rf \"$d\" && mkdir -p \"$d\" && cp '${example}' \"$deck\" && '$<TARGET_FILE:openpost>' run \"$deck\" -o \"$d/out\" 2> \"$d/err\" && grep -q 'warning: the deck.s path is not UTF-8.*\\[DECK_PATH_NOT_UTF8\\]' \"$d/err\" && grep -q '\"status\": \"done\"' \"$d/out/summary.json\"")
 # Issue 24 defect 8: a state past any physical bound stops the flight with its cause (exit 4).
 openpost_cli_test(run_through_the_planet 4 "at t = 300 s: the state left every physical bound \\(its distance from the planet's centre is [0-9.]+ m, less than half the polar radius\\)"
   run ${run_decks}/through_the_planet.deck -o ${run_dir}/through_the_planet)

@@ -1,5 +1,6 @@
 openpost_add_unit_tests(core
   diagnostic_test.cpp
   nearest_name_test.cpp
+  text_test.cpp
   units_test.cpp
 )

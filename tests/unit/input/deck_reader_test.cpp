@@ -255,6 +255,23 @@ TEST(DeckReader, JettisonGivenTwiceOrAtAnEventNotEarlierIsAnError) {
   EXPECT_EQ(d.items()[1].loc.line, 3u);
 }
 
+// Issue 24 defect 3: a deck file named in Latin-1 is read and flown (summary.json writes U+FFFD
+// for its bad bytes), with a warning.
+TEST(DeckReader, ADeckPathThatIsNotUtf8IsAWarning) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "latin1_path";
+  fs::create_directories(dir);
+  const std::string path = (dir / "caf\xE9.deck").string();
+  fs::copy_file(fs::path(OPENPOST_TEST_DECKS_DIR) / "good" / "nesc_case6_metric.deck", path,
+                fs::copy_options::overwrite_existing);
+  Diagnostics d;
+  EXPECT_TRUE(read_deck(path, d).has_value());
+  ASSERT_EQ(d.items().size(), 1u);
+  EXPECT_EQ(d.items()[0].id, "DECK_PATH_NOT_UTF8");
+  EXPECT_EQ(d.items()[0].severity, Severity::warning);
+  EXPECT_EQ(d.items()[0].loc.file, path);
+  fs::remove_all(dir);
+}
+
 TEST(DeckReader, MissingFileIsReported) {
   Diagnostics d;
   EXPECT_FALSE(read_deck("/no/such/dir/x.deck", d).has_value());

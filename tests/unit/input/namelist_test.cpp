@@ -270,6 +270,23 @@ TEST(Namelist, BadAssignmentsAreDroppedAndTheRestIsRead) {
   EXPECT_THAT(names, ElementsAre("B", "G", "F"));  // in `E = 7, D 6`, D reads as a bad value of E
 }
 
+// Issue 24 defect 3: a table name with the byte 0xFF lost summary.json. A string that is not
+// UTF-8 is refused at its first bad byte (columns count characters: 'é' is one); a comment may
+// hold any byte, and UTF-8 text reads as written.
+TEST(Namelist, AStringThatIsNotUtf8IsRefusedAtItsFirstBadByte) {
+  const Read latin1 = read("$G CDT = 'caf\xE9', ALTITO = 1.0 $END");
+  EXPECT_THAT(summary(latin1.diagnostics), ElementsAre("SYNTAX_STRING_NOT_UTF8 at 1:14"));
+  EXPECT_EQ(latin1.diagnostics.items()[0].message, "string 'caf\\xE9' is not UTF-8 text (byte 0xE9)");
+  EXPECT_EQ(latin1.diagnostics.items()[0].key_path, "$G / CDT");
+  EXPECT_THAT(latin1.file.groups.at(0).assignments, ::testing::SizeIs(1));  // ALTITO is read
+  EXPECT_THAT(summary(read("$G X = '\xC3\xA9\xFF' $END").diagnostics), ElementsAre("SYNTAX_STRING_NOT_UTF8 at 1:10"));
+  EXPECT_THAT(summary(read("$G X = 'A', '\xED\xA0\x80' $END").diagnostics),  // a surrogate
+              ElementsAre("SYNTAX_STRING_NOT_UTF8 at 1:14"));
+  EXPECT_THAT(summary(read("$G X = 2*'\xC0\xAF' $END").diagnostics),  // an overlong '/'
+              ElementsAre("SYNTAX_STRING_NOT_UTF8 at 1:11"));
+  EXPECT_TRUE(read("$G X = 'caf\xC3\xA9' ! caf\xE9 \xFF\n $END").diagnostics.empty());
+}
+
 TEST(Namelist, GroupInsideGroupStartsTheNewGroup) {
   const Read r = read("$GENDAT A = 1\n$TABLE B = 2 $END");
   EXPECT_THAT(summary(r.diagnostics), ElementsAre("SYNTAX_GROUP_INSIDE_GROUP at 2:1"));

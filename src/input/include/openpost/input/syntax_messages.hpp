@@ -101,12 +101,20 @@ inline constexpr MessageSpec kSyntaxBadCharacter{
 inline constexpr std::string_view kSyntaxBadCharacterExpected =
     "names, values, = , ( ) * and blanks; other characters only inside strings or comments";
 
+// {0} the string as written (shortened, bytes that are not printable ASCII as \xHH), {1} the
+// first byte that is not UTF-8 (its column is the diagnostic's)
+inline constexpr MessageSpec kSyntaxStringNotUtf8{
+    "SYNTAX_STRING_NOT_UTF8", Severity::error, "string {0} is not UTF-8 text (byte 0x{1:02X})"};
+inline constexpr std::string_view kSyntaxStringNotUtf8Expected =
+    "UTF-8 text: save the deck as UTF-8 (a Latin-1 editor writes 'é' as the byte 0xE9)";
+
 inline constexpr std::array kSyntaxMessages{
     kSyntaxTextOutsideGroup, kSyntaxEndOutsideGroup, kSyntaxUnterminatedGroup,
     kSyntaxGroupInsideGroup, kSyntaxExpectedName,    kSyntaxBadName,
     kSyntaxExpectedEquals,   kSyntaxBadSubscript,    kSyntaxExpectedValue,
     kSyntaxEmptyValue,       kSyntaxBadNumber,       kSyntaxBadRepeat,
     kSyntaxBadLogical,       kSyntaxUnterminatedString, kSyntaxBadCharacter,
+    kSyntaxStringNotUtf8,
 };
 
 }  // namespace openpost::input
