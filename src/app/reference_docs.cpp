@@ -12,13 +12,16 @@
 #include "openpost/events/messages.hpp"
 #include "openpost/core/variables.hpp"
 #include "openpost/input/deck_messages.hpp"
+#include "openpost/input/deck_reader.hpp"
 #include "openpost/integrators/messages.hpp"
 #include "openpost/input/schema.hpp"
+#include "openpost/input/namelist.hpp"
 #include "openpost/input/syntax_messages.hpp"
 #include "openpost/math/messages.hpp"
 #include "openpost/orbit/messages.hpp"
 #include "openpost/planet/messages.hpp"
 #include "openpost/scenario/messages.hpp"
+#include "openpost/sim/flight.hpp"
 #include "openpost/sim/messages.hpp"
 #include "openpost/guidance/acceleration_steering_messages.hpp"
 #include "openpost/sim/steering_messages.hpp"
@@ -82,9 +85,10 @@ std::string allowed_column(const InputSpec& s) {
   const bool has_min = s.min_si > -1e300, has_max = s.max_si < 1e300;
   const std::string_view unit = deck_unit(d, UnitSystem::metric).symbol;
   const std::string suffix = unit.empty() ? "" : fmt::format(" {}", unit);
-  if (has_min && has_max) return fmt::format("{} to {}{}", show(s.min_si), show(s.max_si), suffix);
-  if (has_min) return fmt::format("{} {}{}", s.min_exclusive ? ">" : ">=", show(s.min_si), suffix);
-  return fmt::format("<= {}{}", show(s.max_si), suffix);
+  const std::string_view zero = s.zero_allowed ? "0 or " : "";
+  if (has_min && has_max) return fmt::format("{}{} to {}{}", zero, show(s.min_si), show(s.max_si), suffix);
+  if (has_min) return fmt::format("{}{} {}{}", zero, s.min_exclusive ? ">" : ">=", show(s.min_si), suffix);
+  return fmt::format("{}<= {}{}", zero, show(s.max_si), suffix);
 }
 
 std::string_view scope_text(input::Scope scope) {
@@ -113,6 +117,11 @@ std::string deck_reference_markdown() {
          "METRIC deck would write them. Ranges are given in the METRIC unit. \"carried\" inputs keep their value\n"
          "in later phases until a `$GENDAT` sets them again (POST's carry-over rule); an array's elements\n"
          "that a later group does not set keep theirs.\n";
+  out += fmt::format(
+      "\nA deck is at most {} MiB of text in at most {} groups (`DECK_TOO_LARGE`, `DECK_TOO_MANY_GROUPS`);\n"
+      "its strings (names, choices, text) are UTF-8 (`SYNTAX_STRING_NOT_UTF8`), its comments any bytes.\n"
+      "A run writes at most {} rows of trajectory.csv (`SIM_TOO_MANY_ROWS`). README.md lists every limit.\n",
+      input::kMaxDeckBytes / (1024 * 1024), input::kMaxGroups, sim::FlightOptions{}.max_rows);
   for (input::GroupKind group : {input::GroupKind::gendat, input::GroupKind::search, input::GroupKind::table,
                                   input::GroupKind::monte}) {
     out += fmt::format("\n## {}\n", input::group_label(group));

@@ -190,8 +190,7 @@ std::optional<Scalar> Binder::convert(const Value& v, const InputSpec& spec, Dim
     return std::nullopt;
   };
   const auto check_range = [&](double si) -> bool {
-    const bool below = spec.min_exclusive ? si <= spec.min_si : si < spec.min_si;
-    if (!below && si <= spec.max_si) return true;
+    if (spec.allows(si)) return true;
     report(make_diagnostic(msg::kOutOfRange, spec.name, v.number), v.loc, key, expectation(spec, dimension, units_));
     return false;
   };

@@ -7,6 +7,7 @@
 
 #include "namelist_lexer.hpp"
 #include "openpost/core/text.hpp"
+#include "openpost/input/deck_messages.hpp"
 #include "openpost/input/syntax_messages.hpp"
 
 namespace openpost::input {
@@ -107,6 +108,12 @@ class Parser {
     file.path = path_;
     while (peek().kind != TokenKind::end_of_file) {
       const Token t = take();
+      if (t.kind == TokenKind::open && file.groups.size() == kMaxGroups) {
+        out_.add(diagnostic(t, messages::kDeckTooManyGroups,
+                            fmt::format("at most {} groups ($GENDAT, $TABLE, $SEARCH)", kMaxGroups),
+                            "$" + upper_cased(t.text.substr(1)), kMaxGroups, upper_cased(t.text.substr(1))));
+        return file;
+      }
       if (t.kind == TokenKind::open) {
         file.groups.push_back(parse_group(t));
       } else if (t.kind == TokenKind::stray_end) {

@@ -118,8 +118,7 @@ void check_search(const BoundGroup& search, const std::vector<Phase>& phases, Un
     for (const InputId given : {kStart, input_id("UMIN"), input_id("UMAX")}) {
       const std::optional<double> value = s.real(given, i);
       if (!value) continue;
-      const bool below = spec.min_exclusive ? *value <= spec.min_si : *value < spec.min_si;
-      if (below || *value > spec.max_si)
+      if (!spec.allows(*value))
         report(out,
                make_diagnostic(msg::kSearchValueOutOfRange, input_spec(given).name, i,
                                from_si(*value, spec.dimension, units), spec.name, i),

@@ -27,6 +27,11 @@ std::string describe(const Value& v) {
 }
 
 std::string range_text(const InputSpec& spec, Dimension dimension, UnitSystem units) {
+  if (spec.zero_allowed) {
+    InputSpec nonzero = spec;
+    nonzero.zero_allowed = false;
+    return fmt::format("0 or {}", range_text(nonzero, dimension, units));
+  }
   const bool has_min = std::isfinite(spec.min_si), has_max = std::isfinite(spec.max_si);
   if (has_min && has_max)
     return fmt::format("from {} to {}", with_unit(spec.min_si, dimension, units), with_unit(spec.max_si, dimension, units));

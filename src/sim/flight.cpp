@@ -87,7 +87,7 @@ class Flight {
       } catch (const DiagnosticError&) {
         // the state's own evaluation fails (a table at its edge): the row shows what was computed
       }
-      if (observer_) observer_->row(values_, std::nullopt);
+      emit_row(std::nullopt);
     }
     result_.final_values = values_;
     if (setup_) take_clamp_counts();
@@ -122,6 +122,8 @@ class Flight {
     if (++phase_steps_ > options_.max_steps_per_phase)
       return fail(make_diagnostic(messages::too_many_steps, number_text(setup_->event_number), t_,
                                   options_.max_steps_per_phase));
+    if (rows_ >= options_.max_rows)
+      return fail(make_diagnostic(messages::too_many_rows, number_text(setup_->event_number), t_, options_.max_rows));
     if (watches_.empty())
       return fail(make_diagnostic(messages::no_event_left, number_text(setup_->event_number), t_,
                                   number_text(schedule_->spec(schedule_->final_index()).number)));
@@ -453,9 +455,16 @@ class Flight {
   void print_row() {
     if (observer_) {
       dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
-      observer_->row(values_, std::nullopt);
+      emit_row(std::nullopt);
     }
     advance_print_time();
+  }
+
+  // A row to the observer, counted against FlightOptions::max_rows.
+  void emit_row(std::optional<double> event) {
+    if (!observer_) return;
+    observer_->row(values_, event);
+    ++rows_;
   }
 
   // At the event RNGEVT (its first occurrence), the reference of DWNRNG, CRSRNG, GDSRNG and GDSAZ
@@ -486,13 +495,13 @@ class Flight {
   void record_event(std::size_t index) {
     const double number = schedule_->spec(index).number;
     result_.events.push_back(EventOccurrence{number, t_, values_});
-    if (observer_) observer_->row(values_, number);
+    emit_row(number);
   }
 
   bool abort(const Watch& watch) {
     const AbortLimit& limit = abort_limits_[watch.abort];
     dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
-    if (observer_) observer_->row(values_, std::nullopt);
+    emit_row(std::nullopt);
     result_.end = FlightEnd::aborted;
     result_.abort = limit.kind;
     const Dimension dimension = variable_info(limit.variable).dimension;
@@ -552,6 +561,7 @@ class Flight {
   double next_print_s_ = 0.0;
   std::size_t print_count_ = 0;
   std::size_t phase_steps_ = 0;
+  std::size_t rows_ = 0;  // given to the observer
 };
 
 // A copy of a flight at a checkpoint, and the events it was about to apply.

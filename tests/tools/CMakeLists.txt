@@ -128,6 +128,16 @@ string(REPEAT "," 200000 commas)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/commas.deck "$GENDAT\n  PRNT = ${commas}\n$END\n")
 openpost_cli_test(check_errors_shown_bounded 2 "\\.\\.\\. and 199900 more not shown\n[^\n]*commas.deck: 200000 error\\(s\\)"
   check ${CMAKE_CURRENT_BINARY_DIR}/commas.deck)
+# Issue 24 defect 5: 300 000 empty groups took 4.8 GB: a deck has at most 10 000, and the next is
+# refused where it opens; the print interval is 0 or at least 1 us (PRNC = 1e-9 wrote without end).
+string(REPEAT "$TABLE $END\n" 10000 tables)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/many_groups.deck "${tables}$GENDAT $END\n")
+openpost_cli_test(check_too_many_groups 2
+  "many_groups.deck:10001:1: error: \\$GENDAT: the deck has more than 10000 groups: \\$GENDAT here and what follows are not read \\[DECK_TOO_MANY_GROUPS\\]"
+  check ${CMAKE_CURRENT_BINARY_DIR}/many_groups.deck)
+openpost_cli_test(check_print_interval_too_small 2
+  "print_interval_too_small.deck:7:10: error: \\$GENDAT \\(event 1\\) / PRNC: PRNC = 1e-09 is out of range \\[OUT_OF_RANGE\\]\n *expected: a number in s, 0 or >= 1e-06 s"
+  check ${bad_decks}/print_interval_too_small.deck)
 # Issue 24 defect 3: a string that is not UTF-8 is refused at its byte; a deck file named in
 # Latin-1 is flown, with a warning, and its summary.json is written.
 openpost_cli_test(check_string_not_utf8 2

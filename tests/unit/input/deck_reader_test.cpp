@@ -8,6 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <string_view>
+
+#include <fmt/format.h>
 
 #include "openpost/input/deck_writer.hpp"
 
@@ -253,6 +256,31 @@ TEST(DeckReader, JettisonGivenTwiceOrAtAnEventNotEarlierIsAnError) {
   EXPECT_EQ(d.items()[0].loc.line, 2u);
   EXPECT_EQ(d.items()[1].id, "JETTISON_EVENT_INVALID");
   EXPECT_EQ(d.items()[1].loc.line, 3u);
+}
+
+// Issue 24 defect 5: PRNC = 1e-9 wrote 11 MB/s of trajectory.csv. The print interval is 0 (events
+// only) or at least 1 us, as DT.
+TEST(DeckReader, ThePrintIntervalIsZeroOrAtLeastOneMicrosecond) {
+  const auto read_with = [](std::string_view prnc, Diagnostics& d) {
+    return read_deck_text(fmt::format("$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, VELR = 0.0, FESN = 1,\n"
+                                      "  PRNC = {} $END\n",
+                                      prnc),
+                          "print.deck", d);
+  };
+  for (const std::string_view good : {"0.0", "0", "1.0E-6", "0.1"}) {
+    Diagnostics d;
+    EXPECT_TRUE(read_with(good, d).has_value()) << good;
+    EXPECT_TRUE(d.empty()) << good;
+  }
+  for (const std::string_view bad : {"1.0E-9", "-1.0"}) {
+    Diagnostics d;
+    EXPECT_FALSE(read_with(bad, d).has_value()) << bad;
+    ASSERT_EQ(d.items().size(), 1u) << bad;
+    EXPECT_EQ(d.items()[0].id, "OUT_OF_RANGE");
+    EXPECT_EQ(d.items()[0].loc.line, 2u);
+    EXPECT_EQ(d.items()[0].loc.column, 10u);
+    EXPECT_EQ(d.items()[0].expected, "a number in s, 0 or >= 1e-06 s");
+  }
 }
 
 // Issue 24 defect 3: a deck file named in Latin-1 is read and flown (summary.json writes U+FFFD

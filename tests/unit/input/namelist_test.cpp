@@ -287,6 +287,20 @@ TEST(Namelist, AStringThatIsNotUtf8IsRefusedAtItsFirstBadByte) {
   EXPECT_TRUE(read("$G X = 'caf\xC3\xA9' ! caf\xE9 \xFF\n $END").diagnostics.empty());
 }
 
+// Issue 24 defect 5: 300 000 empty groups took 4.8 GB. A deck has at most kMaxGroups groups; the
+// next one is reported where it opens, and nothing after it is read.
+TEST(Namelist, ADeckHasAtMostTenThousandGroups) {
+  std::string text;
+  for (std::size_t k = 0; k < kMaxGroups; ++k) text += "$TABLE $END\n";
+  EXPECT_TRUE(read(text).diagnostics.empty());
+  text += "  &GENDAT $END\n$GENDAT X = 1..2 $END\n";
+  const Read r = read(text);
+  EXPECT_THAT(summary(r.diagnostics), ElementsAre(fmt::format("DECK_TOO_MANY_GROUPS at {}:3", kMaxGroups + 1)));
+  EXPECT_EQ(r.diagnostics.items()[0].message,
+            "the deck has more than 10000 groups: $GENDAT here and what follows are not read");
+  EXPECT_EQ(r.file.groups.size(), kMaxGroups);
+}
+
 TEST(Namelist, GroupInsideGroupStartsTheNewGroup) {
   const Read r = read("$GENDAT A = 1\n$TABLE B = 2 $END");
   EXPECT_THAT(summary(r.diagnostics), ElementsAre("SYNTAX_GROUP_INSIDE_GROUP at 2:1"));

@@ -183,6 +183,32 @@ $GENDAT EVENT = 2, CRITR = 'ALTITO', VALUE = -1.0E12 $END
   EXPECT_NE(result.reason.find("phase of event 1"), std::string::npos) << result.reason;
 }
 
+// Issue 24: a print interval far below what was meant wrote trajectory.csv without end. The rows
+// a flight gives its observer are bounded (FlightOptions::max_rows, 10 million by default): here
+// 50 rows, a print every 0.1 s and the events, stop the flight at 4.9 s, in the phase of event 2.
+TEST(FlightFailure, TheRowsOfARunAreBoundedNamingThePhaseAndTime) {
+  struct Count final : TrajectoryObserver {
+    std::size_t rows = 0;
+    void row(const VariableValues&, std::optional<double>) override { ++rows; }
+  } count;
+  FlightOptions options;
+  options.max_rows = 50;
+  const FlightResult result = test::fly_deck(test::read_test_deck(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'NONE', GDLAT = 0, LONG = 0, ALTITO = 400000.0,
+  VELI = 7668.6, DT = 1.0, PRNC = 0.1, FESN = 3,
+$END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END
+$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 100.0 $END
+)"),
+                                             &count, options);
+  ASSERT_EQ(result.end, FlightEnd::failed);
+  ASSERT_TRUE(result.failure.has_value());
+  EXPECT_EQ(result.failure->id, "SIM_TOO_MANY_ROWS");
+  EXPECT_NE(result.reason.find("in the phase of event 2 at t = 4.9 s after 50 rows"), std::string::npos)
+      << result.reason;
+  EXPECT_EQ(count.rows, 51u);  // the 50, and the failed trajectory's last state
+}
+
 TEST(FlightFailure, ATableOutsideItsRangeUnderErrorNamesPhaseTimeAndTable) {
   const FlightResult result = fly_text(R"($GENDAT
   PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,

@@ -13,6 +13,8 @@ using S = Severity;
 // ---- files and groups
 inline constexpr MessageSpec kDeckUnreadable{"DECK_UNREADABLE", S::error, "cannot open the deck: {}"};
 inline constexpr MessageSpec kDeckTooLarge{"DECK_TOO_LARGE", S::error, "the deck is larger than {} MiB"};
+inline constexpr MessageSpec kDeckTooManyGroups{"DECK_TOO_MANY_GROUPS", S::error,
+                                                "the deck has more than {} groups: ${} here and what follows are not read"};
 inline constexpr MessageSpec kDeckPathNotUtf8{"DECK_PATH_NOT_UTF8", S::warning,
                                               "the deck's path is not UTF-8: summary.json writes U+FFFD for each byte that is not"};
 inline constexpr MessageSpec kDeckEmpty{"DECK_NO_GENDAT", S::error, "the deck has no $GENDAT group"};
@@ -148,8 +150,8 @@ inline constexpr MessageSpec kMonteTooManySamples{"MONTE_TOO_MANY_SAMPLES", S::e
                                                   "NSAMP and the grids make {} samples, more than {}"};
 
 inline constexpr auto kAll = std::to_array<MessageSpec>({
-    kDeckUnreadable, kDeckTooLarge, kDeckPathNotUtf8, kDeckEmpty, kUnknownGroup, kMonteRepeated, kSearchRepeated,
-    kUnknownInput,
+    kDeckUnreadable, kDeckTooLarge, kDeckTooManyGroups, kDeckPathNotUtf8, kDeckEmpty, kUnknownGroup, kMonteRepeated,
+    kSearchRepeated, kUnknownInput,
     kInputInOtherGroup, kNotAnArray, kSubscriptCount, kSubscriptOutOfRange, kTooManyValues, kWrongType,
     kNotAnInteger, kUnknownChoice, kUnknownVariable, kUnknownInputName, kOutOfRange, kDuplicateAssignment,
     kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,

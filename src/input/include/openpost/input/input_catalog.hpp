@@ -192,8 +192,8 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     real_input("ABSTOL").above(0.0).defaults("1.0E-6")
         .about("integration", "INTEG = 'ADAMS': absolute error tolerance of each step, in SI units of every state component (m, m/s, kg, ...) (OpenPOST input)"),
     typed_input("PRNT", V::variable).array(kMaxPrintVariables).about("output", "print list: the variables of trajectory.csv"),
-    real_input("PRNC", D::time).at_least(0.0).defaults("0.0")
-        .about("output", "print interval (0: events only); events are always printed"),
+    real_input("PRNC", D::time).at_least(1e-6).or_zero().defaults("0.0")
+        .about("output", "print interval, 0 (events only) or at least 1 us (a smaller one fills the 10 million rows of a run in 10 s of flight); events are always printed"),
     // ---- $SEARCH -------------------------------------------------------------------------------
     typed_input("SRCHM", V::choice).in(G::search).at(S::group).one_of(kSearchMethods).defaults("'PGA'")
         .about("search", "method: projected gradient, targeting only, penalty methods, or a backend"),

@@ -57,6 +57,7 @@ struct InputSpec {
   double min_si = -std::numeric_limits<double>::infinity();
   double max_si = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
+  bool zero_allowed = false;  // 0 is allowed below the range (PRNC = 0: events only)
   std::string_view category;
   std::string_view meaning;
 
@@ -64,6 +65,12 @@ struct InputSpec {
   [[nodiscard]] constexpr bool is_array() const { return max_elements() > 1; }
   [[nodiscard]] constexpr bool has_range() const {
     return min_si > -std::numeric_limits<double>::infinity() || max_si < std::numeric_limits<double>::infinity();
+  }
+  // Whether a value (SI) is in the range; NaN never is.
+  [[nodiscard]] constexpr bool allows(double si) const {
+    if (zero_allowed && si == 0.0) return true;
+    const bool below = min_exclusive ? si <= min_si : si < min_si;
+    return !below && si <= max_si;
   }
 
   constexpr InputSpec in(GroupKind g) const { auto s = *this; s.group = g; return s; }
@@ -79,6 +86,7 @@ struct InputSpec {
   constexpr InputSpec at_least(double v) const { auto s = *this; s.min_si = v; s.min_exclusive = false; return s; }
   constexpr InputSpec above(double v) const { auto s = *this; s.min_si = v; s.min_exclusive = true; return s; }
   constexpr InputSpec at_most(double v) const { auto s = *this; s.max_si = v; return s; }
+  constexpr InputSpec or_zero() const { auto s = *this; s.zero_allowed = true; return s; }
   constexpr InputSpec within(double lo, double hi) const { return at_least(lo).at_most(hi); }
   constexpr InputSpec about(std::string_view cat, std::string_view text) const {
     auto s = *this; s.category = cat; s.meaning = text; return s;

@@ -42,6 +42,12 @@ struct Group {
   SourceLoc end_loc;  // where the terminator starts (line 0: the group is never closed)
 };
 
+// The most groups a deck may have (DECK_TOO_MANY_GROUPS at the next one, which is not read):
+// far more events and tables than a deck holds (a repeating event stands for many occurrences),
+// and few enough that checking a deck of 10 000 events takes 2 s and 150 MB (300 000 empty groups
+// took 4.8 GB; issue 24).
+inline constexpr std::size_t kMaxGroups = 10'000;
+
 struct NamelistFile {
   std::string path;
   std::vector<Group> groups;

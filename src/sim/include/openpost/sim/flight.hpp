@@ -74,6 +74,10 @@ struct FlightOptions {
   // A phase that takes more steps stops with SIM_TOO_MANY_STEPS (an event never reached); at
   // ~1 us a step, the default is ~20 s of computing.
   std::size_t max_steps_per_phase = 20'000'000;
+  // A flight that has given its observer this many rows stops with SIM_TOO_MANY_ROWS: over a
+  // gigabyte of trajectory.csv, 116 days of flight printed every second, which no analyst reads,
+  // and a bound on the disk a PRNC far below what was meant fills.
+  std::size_t max_rows = 10'000'000;
   // Called every `progress_every_steps` steps with the time and the event that began the phase,
   // for progress reports on long runs; empty: none.
   std::function<void(double time_s, double phase_event)> progress;
