@@ -28,8 +28,8 @@ std::vector<VariableId> referenced_variables(const input::Deck& deck) {
     if (table.multiplier_variable) variables.push_back(*table.multiplier_variable);
   }
   std::ranges::sort(variables);
-  const auto [first, last] = std::ranges::unique(variables);
-  variables.erase(first, last);
+  // Not std::ranges::unique: clang 14 cannot compile libstdc++ 12's subrange (the fuzz build).
+  variables.erase(std::unique(variables.begin(), variables.end()), variables.end());
   return variables;
 }
 

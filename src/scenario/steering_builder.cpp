@@ -47,8 +47,10 @@ constexpr std::array kRateSteeringInputs{
     input::input_id("PITDPCV"), input::input_id("ROLDPC"),  input::input_id("ROLDPCV")};
 
 struct Channel {
-  Channel(std::string prefix_, std::string label_, std::optional<InputId> constant_)
-      : prefix(std::move(prefix_)), label(std::move(label_)), constant(constant_) {
+  // Views, not strings: clang 14 destroyed a string temporary it had not built in channels()'
+  // initializer, beside its consteval input_id calls (the fuzz build crashed on every deck).
+  Channel(std::string_view prefix_, std::string_view label_, std::optional<InputId> constant_)
+      : prefix(prefix_), label(label_), constant(constant_) {
     for (std::size_t i = 0; i < kLawSuffixes.size(); ++i)
       law_inputs[i] = *input::find_input(input::GroupKind::gendat, prefix + std::string(kLawSuffixes[i]));
   }
