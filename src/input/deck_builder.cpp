@@ -41,7 +41,7 @@ void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string ke
   out.add(std::move(d));
 }
 
-std::string expected_event_numbers(const std::vector<Phase>& phases) {
+std::string expected_event_numbers(std::span<const Phase> phases) {
   std::string numbers;
   for (const Phase& p : phases) numbers += fmt::format("{}{}", numbers.empty() ? "" : ", ", p.event_number);
   return fmt::format("one of the event numbers: {}", numbers);
@@ -147,9 +147,14 @@ std::optional<Deck> build_deck(std::vector<BoundGroup> groups, UnitSystem units,
 
   const BoundGroup& first = *gendat.front();
   if (const std::optional<double> fesn = first.values.real(kFinalEvent)) {
-    if (!deck.find_phase(*fesn))
+    const Phase* final_phase = deck.find_phase(*fesn);
+    if (!final_phase)
       report(out, make_diagnostic(msg::kFesnNoSuchEvent, *fesn), loc_of(first, kFinalEvent), key_of(first, kFinalEvent),
              expected_event_numbers(deck.phases));
+    else if (final_phase == &deck.phases.front())
+      report(out, make_diagnostic(msg::kFesnFirstEvent, *fesn), loc_of(first, kFinalEvent), key_of(first, kFinalEvent),
+             deck.phases.size() > 1 ? expected_event_numbers(std::span(deck.phases).subspan(1))
+                                    : "a later $GENDAT (EVENT, CRITR, VALUE) whose event FESN names");
   } else if (!first.was_assigned(kFinalEvent)) {
     report(out, make_diagnostic(msg::kFesnMissing), first.loc, first.label,
            "FESN = <the number of the event that ends the problem> in the first $GENDAT");

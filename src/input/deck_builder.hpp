@@ -5,6 +5,7 @@
 
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -37,7 +38,7 @@ void check_auxiliary(const Deck& deck, Diagnostics& out);   // auxiliary_setting
 void check_search(const BoundGroup& search, const std::vector<Phase>& phases, UnitSystem units, Diagnostics& out);
 
 // "one of the event numbers: 1, 10, 20.5", the expected text of a reference to an event.
-[[nodiscard]] std::string expected_event_numbers(const std::vector<Phase>& phases);
+[[nodiscard]] std::string expected_event_numbers(std::span<const Phase> phases);
 
 // Reports `spec` at `loc` with a key path, an expected text and a suggestion.
 void report(Diagnostics& out, Diagnostic d, const SourceLoc& loc, std::string key, std::string expected = {},

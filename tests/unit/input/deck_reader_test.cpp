@@ -229,7 +229,8 @@ TEST(DeckReader, ReportsEveryErrorInOnePass) {
 
 TEST(DeckReader, RepeatedAssignmentIsAWarningAndTheLaterValueWins) {
   const std::string text =
-      "$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, ALTITO = 7.0, VELR = 0.0, FESN = 1 $END\n";
+      "$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, ALTITO = 7.0, VELR = 0.0, FESN = 2 $END\n"
+      "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END\n";
   Diagnostics d;
   const std::optional<Deck> deck = read_deck_text(text, "twice.deck", d);
   ASSERT_TRUE(deck.has_value());

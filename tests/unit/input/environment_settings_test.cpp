@@ -68,7 +68,8 @@ TEST(EnvironmentSettings, OverridesReplacePresetValuesInDeckUnits) {
   const std::string text =
       "$GENDAT UNITS = 'ENGLISH', PLANET = 'SPHERE', RE = 1.1E7, RP = 1.1E7, MU = 1.5E15, OMEGA = 0.01,\n"
       "  GRAV = 'POINT', ATMOS = 'EXPONENTIAL', RHO0 = 0.0002, HSCALE = 36000.0,\n"
-      "  GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 1 $END\n";
+      "  GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 2 $END\n"
+      "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END\n";
   Diagnostics d;
   const auto deck = read_deck_text(text, "mars_like.deck", d);
   ASSERT_TRUE(deck.has_value()) << (d.empty() ? "" : format_diagnostic(d.items().front()));
@@ -112,7 +113,8 @@ TEST(EnvironmentSettings, WindsAndTabulatedAtmospherePerPhase) {
 // The US1962 settings and the model built from a deck's $GENDAT.
 std::pair<atmosphere::Us1962Settings, double> us1962_temperature_at_10_km(const std::string& gendat) {
   const std::string text = "$GENDAT " + gendat + " ATMOS = 'US1962', GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0,\n"
-                           "  VELR = 0.0, FESN = 1 $END\n";
+                           "  VELR = 0.0, FESN = 2 $END\n"
+                           "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END\n";
   Diagnostics d;
   const auto deck = read_deck_text(text, "us1962.deck", d);
   EXPECT_TRUE(deck.has_value()) << (d.empty() ? "" : format_diagnostic(d.items().front()));
@@ -156,7 +158,8 @@ TEST(EnvironmentSettings, AtmoutSetsTheAltitudePolicyOfTheModelsWithAFloor) {
   for (const std::string model : {"US1976", "US1962", "PATRICK1963"}) {
     for (const bool error : {false, true}) {
       const std::string text = "$GENDAT ATMOS = '" + model + "'," + (error ? " ATMOUT = 'ERROR'," : "") +
-                               " GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 1 $END\n";
+                               " GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 2 $END\n"
+                               "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END\n";
       Diagnostics d;
       const auto deck = read_deck_text(text, "atmout.deck", d);
       ASSERT_TRUE(deck.has_value()) << (d.empty() ? "" : format_diagnostic(d.items().front()));

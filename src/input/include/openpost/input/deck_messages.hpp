@@ -49,6 +49,9 @@ inline constexpr MessageSpec kRepeatOnlyForRepeating{"REPEAT_NOT_REPEATING", S::
                                                      "{} is set but event {} is not EVTYPE = 'REPEATING'"};
 inline constexpr MessageSpec kFesnMissing{"FESN_MISSING", S::error, "the final event number FESN is not set"};
 inline constexpr MessageSpec kFesnNoSuchEvent{"FESN_NO_SUCH_EVENT", S::error, "FESN = {} is not the number of any event"};
+// "The program requires that each problem have a minimum of two events" (manual p. VI-2).
+inline constexpr MessageSpec kFesnFirstEvent{"FESN_FIRST_EVENT", S::error,
+                                             "FESN = {} is the first event: a problem needs a final event after it"};
 // ---- initial conditions
 inline constexpr MessageSpec kPositionMissing{"POSITION_MISSING", S::error, "the initial position is not given"};
 inline constexpr MessageSpec kPositionConflict{"POSITION_CONFLICT", S::error, "the initial position is given twice: {} and {}"};
@@ -130,7 +133,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kNotAnInteger, kUnknownChoice, kUnknownVariable, kUnknownInputName, kOutOfRange, kDuplicateAssignment,
     kFirstEventOnly, kEventMissing, kEventNotIncreasing, kCriterionMissing, kValueMissing, kFirstEventCriterion,
     kTimeNeverReached,
-    kRepeatIncomplete, kRepeatOnlyForRepeating, kFesnMissing, kFesnNoSuchEvent, kPositionMissing,
+    kRepeatIncomplete, kRepeatOnlyForRepeating, kFesnMissing, kFesnNoSuchEvent, kFesnFirstEvent, kPositionMissing,
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
     kRangeEventMissing, kEpochMalformed, kEpochWithSunAngles, kTargetConflict, kTargetIncomplete,
     kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
