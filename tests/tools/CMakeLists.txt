@@ -152,6 +152,15 @@ openpost_cli_test(run_atmosphere_floor_error 4
 openpost_cli_test(run_atmosphere_floor_clamp 0
   "warning: atmosphere 'US1976' was asked outside its range [0-9]+ time\\(s\\) and held its end value \\(ATMOUT = 'CLAMP'\\)"
   run ${run_decks}/atmosphere_floor_clamp.deck -o ${run_dir}/atmosphere_floor_clamp)
+# The decks fuzzing once failed on (tests/fuzz/crashes/, tests/fuzz/CMakeLists.txt): `run` ends
+# each with an exit status of its own (0 done, 2 deck error, 3 not converged, 4 aborted), not a crash.
+file(GLOB fuzz_crash_decks CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/fuzz/crashes/*.deck)
+foreach(deck IN LISTS fuzz_crash_decks)
+  get_filename_component(name ${deck} NAME_WE)
+  add_test(NAME app.fuzz_crash_${name}
+    COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:openpost>;run;${deck};-o;${run_dir}/fuzz_crashes/${name}"
+            "-DEXPECT_STATUS=0;2;3;4" -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
+endforeach()
 openpost_cli_test(vars_all 0 "ALTITO +m \\| ft +position +altitude above the oblate surface" vars)
 openpost_cli_test(vars_word 0 "^NAME[^\n]*\nDYNP [^\n]*dynamic pressure[^\n]*\n$" vars DYNP)
 openpost_cli_test(vars_no_match 1 "no variable matches 'ALTTIO'; did you mean 'ALTITO'" vars ALTTIO)
