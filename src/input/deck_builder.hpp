@@ -5,6 +5,7 @@
 
 #include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -41,7 +42,7 @@ void check_monte(const BoundGroup& monte, const std::vector<Phase>& phases, Unit
                  Diagnostics& out);
 
 // "one of the event numbers: 1, 10, 20.5", the expected text of a reference to an event.
-[[nodiscard]] std::string expected_event_numbers(const std::vector<Phase>& phases);
+[[nodiscard]] std::string expected_event_numbers(std::span<const Phase> phases);
 // The phase of event `number`; null when the deck has no such event.
 [[nodiscard]] const Phase* phase_at(const std::vector<Phase>& phases, double number);
 
