@@ -110,7 +110,7 @@ class Parser {
       const Token t = take();
       if (t.kind == TokenKind::open && file.groups.size() == kMaxGroups) {
         out_.add(diagnostic(t, messages::kDeckTooManyGroups,
-                            fmt::format("at most {} groups ($GENDAT, $TABLE, $SEARCH)", kMaxGroups),
+                            fmt::format("at most {} groups ($GENDAT, $TABLE, $SEARCH, $MONTE)", kMaxGroups),
                             "$" + upper_cased(t.text.substr(1)), kMaxGroups, upper_cased(t.text.substr(1))));
         return file;
       }

@@ -515,7 +515,7 @@ class Flight {
 
   bool interrupt() {
     dynamics::evaluate_auxiliary(setup_->model, x_, values_, setup_->model.row_auxiliary);
-    if (observer_) observer_->row(values_, std::nullopt);
+    emit_row(std::nullopt);
     result_.end = FlightEnd::interrupted;
     result_.reason = fmt::format("interrupted at t = {} s in the phase of event {}", t_, number_text(setup_->event_number));
     return false;
