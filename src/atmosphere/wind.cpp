@@ -61,11 +61,12 @@ Vec3 Wind::wind_G(double argument) const {
   switch (mode_) {
     case Mode::calm: return Vec3::Zero();
     case Mode::components:
-      return {first_ ? first_->evaluate({argument}) : 0.0, second_ ? second_->evaluate({argument}) : 0.0, down};
+      return scale_ * Vec3(first_ ? first_->evaluate({argument}) : 0.0, second_ ? second_->evaluate({argument}) : 0.0,
+                           down);
     case Mode::speed_azimuth: {
       const double speed = first_->evaluate({argument});
       const double azimuth = second_->evaluate({argument}) + azimuth_bias_rad_;
-      return {speed * std::cos(azimuth), speed * std::sin(azimuth), down};  // Eq. IV-16
+      return scale_ * Vec3(speed * std::cos(azimuth), speed * std::sin(azimuth), down);  // Eq. IV-16
     }
   }
   return Vec3::Zero();
@@ -74,12 +75,20 @@ Vec3 Wind::wind_G(double argument) const {
 std::optional<Wind> make_wind(const WindSettings& settings, Diagnostics& out) {
   Wind wind;
   TableSet tables(out);
+  bool valid = true;
+  const auto check_scale = [&](std::string_view form, double scale) {
+    wind.scale_ = scale;
+    if (std::isfinite(scale) && scale > 0.0) return;
+    out.add(make_diagnostic(messages::setting_invalid, form, "scale", scale, "a finite number > 0"));
+    valid = false;
+  };
   if (const auto* c = std::get_if<WindComponentSettings>(&settings)) {
     wind.mode_ = Wind::Mode::components;
     wind.first_ = tables.add(c->north_m_s);
     wind.second_ = tables.add(c->east_m_s);
     wind.down_ = tables.add(c->down_m_s);
     if (!c->north_m_s && !c->east_m_s && !c->down_m_s) tables.missing(components_name, "north, east or down");
+    check_scale(components_name, c->scale);
   } else if (const auto* s = std::get_if<WindSpeedAzimuthSettings>(&settings)) {
     wind.mode_ = Wind::Mode::speed_azimuth;
     wind.first_ = tables.add(s->speed_m_s);
@@ -89,10 +98,11 @@ std::optional<Wind> make_wind(const WindSettings& settings, Diagnostics& out) {
     if (!std::isfinite(s->azimuth_bias_rad)) {
       out.add(make_diagnostic(messages::setting_invalid, speed_azimuth_name, "azimuth_bias_rad", s->azimuth_bias_rad,
                               "a finite number"));
-      return std::nullopt;
+      valid = false;
     }
+    check_scale(speed_azimuth_name, s->scale);
   }
-  if (!tables.clean()) return std::nullopt;
+  if (!tables.clean() || !valid) return std::nullopt;
   wind.argument_name_ = tables.argument();
   return wind;
 }

@@ -94,8 +94,9 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   values[kAirspeed] = airspeed;
   if (model.derivative_auxiliary.any()) evaluate_auxiliary(model, x, values, model.derivative_auxiliary);
 
-  // Atmosphere at the oblate altitude and air data.
-  const atmosphere::AtmosphereState air = model.atmosphere->evaluate(altitude_m);
+  // Atmosphere at the oblate altitude, its density scaled by ATMSCL, and air data (Eq. V-17).
+  atmosphere::AtmosphereState air = model.atmosphere->evaluate(altitude_m);
+  air.density_kg_m3 *= model.density_scale;
   values[kPressure] = air.pressure_Pa;
   values[kDensity] = air.density_kg_m3;
   values[kTemperature] = air.temperature_K;

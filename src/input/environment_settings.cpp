@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <variant>
 
 #include "deck_builder.hpp"
@@ -131,6 +132,7 @@ class Builder {
       w.azimuth_rad = table(azimuth, {}).value_or(math::TableSpec{});
       w.down_m_s = table(down, {});
       w.azimuth_bias_rad = *phase_.inputs.real(input_id("WINDAB"));
+      w.scale = phase_.inputs.real_or_default(input_id("WNDSCL"));
       return w;
     }
     if (components || given(down)) {
@@ -138,9 +140,20 @@ class Builder {
       w.north_m_s = table(north, {});
       w.east_m_s = table(east, {});
       w.down_m_s = table(down, {});
+      w.scale = phase_.inputs.real_or_default(input_id("WNDSCL"));
       return w;
     }
     return atmosphere::CalmWindSettings{};
+  }
+
+  // ATMSCL, reported unless > 0.
+  double density_scale() {
+    const InputId id = input_id("ATMSCL");
+    const double scale = phase_.inputs.real_or_default(id);
+    if (!(scale > 0.0 && std::isfinite(scale)))
+      report(out_, make_diagnostic(msg::kOutOfRange, "ATMSCL", scale), loc_of(phase_, id), key(phase_, "ATMSCL"),
+             "a finite number > 0");
+    return scale;
   }
 
  private:
@@ -175,7 +188,7 @@ std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const 
   const std::size_t errors = out.error_count();
   Builder b(deck, phase, out);
   const planet::PlanetConstants planet = b.planet();
-  EnvironmentSettings s{planet, b.gravity(), b.atmosphere(planet), b.wind()};
+  EnvironmentSettings s{planet, b.gravity(), b.atmosphere(planet), b.wind(), b.density_scale()};
   if (out.error_count() != errors) return std::nullopt;
   Diagnostics model_problems;
   if (!atmosphere::validate_atmosphere(s.atmosphere, model_problems))

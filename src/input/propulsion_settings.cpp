@@ -26,6 +26,8 @@ vehicle::PropulsionSettings propulsion_settings(const Deck& deck, const InputSet
   vehicle::PropulsionSettings settings;
   settings.throttle = inputs.real_or_default(input_id("ETA"));
   settings.throttle_table = table_named(deck, inputs, input_id("ETAT"));
+  settings.thrust_scale = inputs.real_or_default(input_id("THRSCL"));
+  settings.isp_scale = inputs.real_or_default(input_id("ISPSCL"));
   for (std::size_t i = 1; i <= vehicle::kMaxEngines; ++i) {
     if (!engine_data(inputs, i)) continue;
     vehicle::EngineSettings e;

@@ -41,6 +41,9 @@ std::optional<vehicle::AerodynamicsModel> aerodynamics(const input::Deck& deck, 
   settings.drag_or_axial = input::tables_named(deck, inputs, lift_drag ? input_id("CDT") : input_id("CAT"));
   settings.lift_or_normal = input::tables_named(deck, inputs, lift_drag ? input_id("CLT") : input_id("CNT"));
   settings.side = input::tables_named(deck, inputs, input_id("CYT"));
+  settings.drag_or_axial_scale = inputs.real_or_default(lift_drag ? input_id("CDSCL") : input_id("CASCL"));
+  settings.lift_or_normal_scale = inputs.real_or_default(lift_drag ? input_id("CLSCL") : input_id("CNSCL"));
+  settings.side_scale = inputs.real_or_default(input_id("CYSCL"));
   return vehicle::make_aerodynamics(settings, out);
 }
 
@@ -236,6 +239,7 @@ std::optional<sim::PhaseSettings> build_phase(const input::Deck& deck, const inp
           .spheroid = planet::Spheroid(environment->planet),
           .gravity = planet::make_gravity_field(environment->gravity, environment->planet),
           .atmosphere = std::move(air),
+          .density_scale = environment->density_scale,
           .wind = *wind,
           .wind_argument = find_variable(wind->argument_name()).value_or(variable_id("ALTITO")),
           .aerodynamics = std::move(*aero),

@@ -9,14 +9,15 @@ namespace openpost::vehicle {
 
 namespace {
 
-// The deck inputs of the three sums of a form, for messages.
+// The deck inputs of the three sums of a form and of their scale factors, for messages.
 struct CoefficientNames {
   std::string_view drag_or_axial, lift_or_normal, side;
+  std::string_view drag_or_axial_scale, lift_or_normal_scale, side_scale;
 };
 
 CoefficientNames coefficient_names(AeroForm form) {
-  if (form == AeroForm::axial_normal) return {"CAT", "CNT", "CYT"};
-  return {"CDT", "CLT", "CYT"};
+  if (form == AeroForm::axial_normal) return {"CAT", "CNT", "CYT", "CASCL", "CNSCL", "CYSCL"};
+  return {"CDT", "CLT", "CYT", "CDSCL", "CLSCL", "CYSCL"};
 }
 
 void report_invalid(AeroForm form, std::string_view setting, double value, std::string_view requirement,
@@ -58,6 +59,13 @@ std::optional<AerodynamicsModel> make_aerodynamics(const AerodynamicsSettings& s
     clean = false;
   }
   const CoefficientNames names = coefficient_names(settings.form);
+  for (const auto& [name, scale] : {std::pair{names.drag_or_axial_scale, settings.drag_or_axial_scale},
+                                    std::pair{names.lift_or_normal_scale, settings.lift_or_normal_scale},
+                                    std::pair{names.side_scale, settings.side_scale}})
+    if (!(std::isfinite(scale) && scale > 0.0)) {
+      report_invalid(settings.form, name, scale, "a finite number > 0", out);
+      clean = false;
+    }
   std::optional<CoefficientSum> drag_or_axial = make_coefficient_sum(names.drag_or_axial, settings.drag_or_axial, out);
   std::optional<CoefficientSum> lift_or_normal =
       make_coefficient_sum(names.lift_or_normal, settings.lift_or_normal, out);
@@ -66,6 +74,9 @@ std::optional<AerodynamicsModel> make_aerodynamics(const AerodynamicsSettings& s
   model.drag_or_axial = std::move(*drag_or_axial);
   model.lift_or_normal = std::move(*lift_or_normal);
   model.side = std::move(*side);
+  model.drag_or_axial_scale = settings.drag_or_axial_scale;
+  model.lift_or_normal_scale = settings.lift_or_normal_scale;
+  model.side_scale = settings.side_scale;
   return model;
 }
 
@@ -98,9 +109,10 @@ AeroForces aerodynamic_forces(const AerodynamicsModel& model, const VariableValu
                               math::CosSin alpha) {
   AeroForces f;
   if (model.form == AeroForm::none) return f;
-  const double first = model.drag_or_axial.evaluate(values);  // Eqs. V-15, V-16
-  const double second = model.lift_or_normal.evaluate(values);
-  const double cy = model.side.evaluate(values);
+  // Eqs. V-15, V-16, each sum times its scale factor (CDSCL, CLSCL, ...; 1 by default)
+  const double first = model.drag_or_axial_scale * model.drag_or_axial.evaluate(values);
+  const double second = model.lift_or_normal_scale * model.lift_or_normal.evaluate(values);
+  const double cy = model.side_scale * model.side.evaluate(values);
   f.coefficients = model.form == AeroForm::lift_drag ? lift_drag_to_both(first, second, cy, alpha)
                                                      : axial_normal_to_both(first, second, cy, alpha);
   const double qS = dynamic_pressure_Pa * model.reference_area_m2;

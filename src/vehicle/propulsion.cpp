@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -29,7 +30,7 @@ bool check_constant(const EngineSettings& e, std::string_view input, const std::
   return false;
 }
 
-std::optional<Engine> make_engine(const EngineSettings& e, Diagnostics& out) {
+std::optional<Engine> make_engine(const EngineSettings& e, const PropulsionSettings& all, Diagnostics& out) {
   const std::size_t errors_before = out.error_count();
   const bool rocket = e.kind == EngineKind::rocket;
   const auto missing = [&](std::string_view what) {
@@ -69,6 +70,8 @@ std::optional<Engine> make_engine(const EngineSettings& e, Diagnostics& out) {
       .direction_B = thrust_direction_B(e.incidence_pitch_rad, e.incidence_yaw_rad),
       .gimbal_point_R_m = e.gimbal_point_R_m,
       .trims = e.trims,
+      .thrust_scale = all.thrust_scale,
+      .isp_scale = all.isp_scale,
   };
 }
 
@@ -77,20 +80,23 @@ std::optional<Engine> make_engine(const EngineSettings& e, Diagnostics& out) {
 // forward (a stall at every engine of every derivative).
 [[gnu::always_inline]] inline EngineOutput engine_output(const Engine& engine, const VariableValues& values, double eta,
                                                        double pressure_Pa, double temperature_K) {
+  // The scale factors: k_T on the thrust and the flow, 1/k_I on the flow (propulsion.hpp).
+  const double k_eta = eta * engine.thrust_scale;
   EngineOutput out;
   if (engine.kind == EngineKind::rocket) {
     out.vacuum_thrust_N =
-        eta * (engine.vacuum_thrust_table.empty() ? engine.vacuum_thrust_N : engine.vacuum_thrust_table.evaluate(values));
+        k_eta * (engine.vacuum_thrust_table.empty() ? engine.vacuum_thrust_N : engine.vacuum_thrust_table.evaluate(values));
     out.back_pressure_N = engine.exit_area_m2 * pressure_Pa;
     out.thrust_N = out.vacuum_thrust_N - out.back_pressure_N;  // Eq. V-6
     out.weight_flow_N_s = engine.flow_rate_table.empty()
-                              ? out.vacuum_thrust_N / engine.vacuum_isp_s  // Eq. V-8 (the weight flow: Isp in s)
-                              : eta * engine.flow_rate_table.evaluate(values);
+                              ? out.vacuum_thrust_N / (engine.isp_scale * engine.vacuum_isp_s)  // Eq. V-8 (Isp in s)
+                              : k_eta * engine.flow_rate_table.evaluate(values) / engine.isp_scale;
   } else {
     const double delta = pressure_Pa / kJetReferencePressure_Pa;
     const double theta = temperature_K / kJetReferenceTemperature_K;
-    out.thrust_N = delta * eta * engine.vacuum_thrust_table.evaluate(values);                            // Eqs. V-10, V-11
-    out.weight_flow_N_s = delta * std::sqrt(theta) * eta * engine.flow_rate_table.evaluate(values);  // Eq. V-12
+    out.thrust_N = delta * k_eta * engine.vacuum_thrust_table.evaluate(values);  // Eqs. V-10, V-11
+    out.weight_flow_N_s =
+        delta * std::sqrt(theta) * k_eta * engine.flow_rate_table.evaluate(values) / engine.isp_scale;  // Eq. V-12
   }
   return out;
 }
@@ -111,9 +117,12 @@ std::optional<PropulsionModel> make_propulsion(const PropulsionSettings& setting
         make_coefficient_sum("ETAT", std::span<const math::TableSpec>(&*settings.throttle_table, 1), out);
     if (table) model.throttle_table = std::move(*table);
   }
+  for (const auto& [input, scale] : {std::pair{"THRSCL", settings.thrust_scale}, std::pair{"ISPSCL", settings.isp_scale}})
+    if (!(std::isfinite(scale) && scale > 0.0))
+      out.add(make_diagnostic(messages::propulsion_scale_invalid, input, scale));
   for (const EngineSettings& e : settings.engines) {
     if (!e.on) continue;
-    if (std::optional<Engine> engine = make_engine(e, out)) model.engines.push_back(std::move(*engine));
+    if (std::optional<Engine> engine = make_engine(e, settings, out)) model.engines.push_back(std::move(*engine));
   }
   if (out.error_count() > errors_before) return std::nullopt;
   return model;

@@ -37,6 +37,7 @@ inline dynamics::FlightModel coasting_model(const planet::PlanetConstants& plane
       .spheroid = planet::Spheroid(planet),
       .gravity = planet::make_gravity_field(gravity, planet),
       .atmosphere = atmosphere::make_atmosphere(air),
+      .density_scale = 1.0,
       .wind = {},
       .wind_argument = variable_id("ALTITO"),
       .aerodynamics = std::move(aero),

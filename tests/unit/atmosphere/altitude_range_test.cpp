@@ -152,7 +152,7 @@ TEST(AltitudeRange, ClampCountsAreCollectedUnderTheModelsAndTablesNames) {
   // A wind table: 3 look-ups beyond 10 km.
   Diagnostics diags;
   const auto wind = make_wind(WindComponentSettings{counted_altitude_table("WN", {0.0, 10.0}), std::nullopt,
-                                                    std::nullopt},
+                                                    std::nullopt, 1.0},
                               diags);
   ASSERT_TRUE(wind.has_value());
   for (const double h : {11000.0, 20000.0, 5000.0, 30000.0}) (void)wind->wind_G(h);

@@ -4,6 +4,7 @@
 #include "openpost/atmosphere/wind.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <vector>
 
@@ -119,6 +120,36 @@ TEST(Wind, TablesMustShareOneArgumentAndComponentsNeedATable) {
   EXPECT_FALSE(make_wind(WindComponentSettings{}, none));
   ASSERT_EQ(none.error_count(), 1U);
   EXPECT_EQ(none.items().front().id, messages::wind_table_missing.id);
+}
+
+TEST(Wind, ScaleMultipliesTheWholeVectorInBothForms) {
+  // WNDSCL = 0.5 halves every component, exactly (a power of two); WNDSCL = 1 is the wind itself.
+  WindComponentSettings components;
+  components.north_m_s = table("UWIND", {0.0, 1000.0}, {3.0, 7.0});
+  components.east_m_s = table("VWIND", {0.0, 1000.0}, {-5.0, 11.0});
+  components.down_m_s = table("WWIND", {0.0, 1000.0}, {-1.5, 0.25});
+  WindSpeedAzimuthSettings polar;
+  polar.speed_m_s = table("VW", {0.0, 1000.0}, {10.0, 30.0});
+  polar.azimuth_rad = table("AZW", {0.0, 1000.0}, {0.3, 2.1});
+  polar.down_m_s = components.down_m_s;
+  const Vec3 nominal_components = make_wind(components).wind_G(400.0);
+  const Vec3 nominal_polar = make_wind(polar).wind_G(400.0);
+  EXPECT_NEAR((nominal_components - Vec3(4.6, 1.4, -0.8)).norm(), 0.0, 1e-14);
+  components.scale = 0.5;
+  polar.scale = 0.5;
+  EXPECT_EQ(make_wind(components).wind_G(400.0), 0.5 * nominal_components);
+  EXPECT_EQ(make_wind(polar).wind_G(400.0), 0.5 * nominal_polar);
+
+  // A scale that is not > 0 (a dispersion's draw) is refused.
+  for (const double bad : {0.0, -0.5, std::numeric_limits<double>::quiet_NaN()}) {
+    components.scale = bad;
+    polar.scale = bad;
+    Diagnostics diags;
+    EXPECT_FALSE(make_wind(components, diags));
+    EXPECT_FALSE(make_wind(polar, diags));
+    ASSERT_EQ(diags.error_count(), 2U) << bad;
+    EXPECT_EQ(diags.items().front().id, messages::setting_invalid.id);
+  }
 }
 
 }  // namespace

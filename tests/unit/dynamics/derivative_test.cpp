@@ -70,6 +70,29 @@ TEST(Derivative, ADragOnlySphereFallsByGravityAndDrag) {
   EXPECT_NEAR(values[variable_id("DYNP")], 0.5 * rho * speed * speed, 1e-13 * rho * speed * speed);
 }
 
+TEST(Derivative, AtmsclScalesTheDensityAndSoTheDynamicPressureAndTheDrag) {
+  // ATMSCL = 2 at the same state: DENS, DYNP, REYNO, DRAG and the drag acceleration double
+  // exactly (a power of two); pressure, temperature, speed of sound and Mach number stay.
+  atmosphere::ExponentialSettings air;
+  air.temperature_K = 288.15;
+  FlightModel model = test::coasting_model(round_still_planet(), planet::PointMassGravitySettings{}, air);
+  model.aerodynamics = test::drag_only(test::constant_table("CD", "MACH", 0.47), 0.5);
+  model.aerodynamics.reference_length_m = 0.8;  // for REYNO
+  const std::vector<double> x = state(Vec3(kRadius + 10000.0, 0.0, 0.0), Vec3(-30.0, 120.0, 40.0), 50.0);
+  VariableValues nominal, scaled;
+  const Vec3 a_nominal = acceleration(model, x, nominal);
+  model.density_scale = 2.0;
+  const Vec3 a_scaled = acceleration(model, x, scaled);
+  for (const char* name : {"DENS", "DYNP", "REYNO", "DRAG"}) {
+    EXPECT_GT(nominal[*find_variable(name)], 0.0) << name;
+    EXPECT_EQ(scaled[*find_variable(name)], 2.0 * nominal[*find_variable(name)]) << name;
+  }
+  for (const char* name : {"PRES", "TEMP", "CS", "MACH"})
+    EXPECT_EQ(scaled[*find_variable(name)], nominal[*find_variable(name)]) << name;
+  const Vec3 gravity = -kMu / std::pow(kRadius + 10000.0, 2) * Vec3::UnitX();
+  expect_near(a_scaled - gravity, 2.0 * (a_nominal - gravity), 1e-13);
+}
+
 TEST(Derivative, ARocketInVacuumThrustsAlongItsBodyAxis) {
   FlightModel model = test::coasting_model(round_still_planet(), planet::PointMassGravitySettings{},
                                            atmosphere::NoAtmosphereSettings{});

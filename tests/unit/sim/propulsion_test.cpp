@@ -48,6 +48,26 @@ $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 100.0 $END
               kStandardGravity_m_s2 * 300.0 * std::log(weight / (weight - (5000.0 - consumed_N))), 1e-6);
 }
 
+TEST(Propulsion, ScaledThrustAndIspFlyTheRocketEquationOfTheScaledEngine) {
+  // The burn above with THRSCL = 1.1 and ISPSCL = 1.25: 2200 N at Isp 375 s, so the weight flow
+  // is 2200/375 N/s (1.1/1.25 of the nominal); event 2 sets THRSCL = 1 again for 10 s more.
+  const FlightResult result = fly_text("$GENDAT" + kFreeSpace + R"(
+  WGTSG = 10000.0, WPROPI = 5000.0, TVAC = 2000.0, ISPV = 300.0, THRSCL = 1.1, ISPSCL = 1.25, FESN = 3 $END
+$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 100.0 $END
+$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 110.0, THRSCL = 1.0 $END
+)");
+  ASSERT_EQ(result.end, FlightEnd::final_event) << result.reason;
+  const double flow = 1.1 * 2000.0 / (1.25 * 300.0);
+  const double dv = 375.0 * kStandardGravity_m_s2 * std::log(10000.0 / (10000.0 - 100.0 * flow));
+  EXPECT_DOUBLE_EQ(at_event(result, 1, "THRUST"), 2200.0);
+  EXPECT_NEAR(at_event(result, 1, "WDOT"), -flow, 1e-12);
+  EXPECT_DOUBLE_EQ(at_event(result, 1, "ISP"), 375.0);
+  EXPECT_NEAR(at_event(result, 1, "VELI"), dv, 1e-9 * dv);
+  EXPECT_NEAR(at_event(result, 1, "WELCON"), 100.0 * flow, 1e-9);
+  EXPECT_DOUBLE_EQ(at_event(result, 2, "THRUST"), 2000.0);
+  EXPECT_DOUBLE_EQ(at_event(result, 2, "ISP"), 375.0);  // ISPSCL carried
+}
+
 TEST(Propulsion, StagingDropsExactlyTheJettisonWeights) {
   // Event 2 drops WJETT; event 3 is burnout (WPROP = 0), where the engine stops, the propellant
   // left is jettisoned and the structure from a mass fraction lambda = 0.8 (Eq. V-5:

@@ -7,7 +7,9 @@
 #include "openpost/vehicle/aerodynamics.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -224,6 +226,40 @@ TEST(AerodynamicForces, CoefficientsFollowTheirTables) {
   EXPECT_NEAR(f.drag_N, 150.0 * 0.275, 1e-12);
 }
 
+TEST(AerodynamicForces, ScaleFactorsMultiplyEachWholeCoefficientSum) {
+  // CDSCL, CLSCL, CYSCL (LIFTDRAG) or CASCL, CNSCL, CYSCL (AXIALNORMAL) multiply the sums of
+  // Eqs. V-15, V-16, here of two tables each: 1.5 (0.25 + 0.125), 0.75 (0.5 + 0.25), 2 x 0.0625,
+  // exact in binary; the other form follows from the scaled coefficients by Eq. V-14.
+  for (const AeroForm form : {AeroForm::lift_drag, AeroForm::axial_normal}) {
+    SCOPED_TRACE(std::string(aero_form_name(form)));
+    AerodynamicsSettings s;
+    s.form = form;
+    s.reference_area_m2 = 2.0;
+    s.drag_or_axial = {constant_spec("C1A", "MACH", 0.25), constant_spec("C1B", "MACH", 0.125)};
+    s.lift_or_normal = {constant_spec("C2A", "MACH", 0.5), constant_spec("C2B", "MACH", 0.25)};
+    s.side = {constant_spec("C3", "MACH", 0.0625)};
+    s.drag_or_axial_scale = 1.5;
+    s.lift_or_normal_scale = 0.75;
+    s.side_scale = 2.0;
+    Diagnostics diags;
+    const AerodynamicsModel model = make_aerodynamics(s, diags).value();
+    const double alpha = 10.0 * deg, q = 1000.0;
+    const AeroForces f = aerodynamic_forces(model, at_mach(0.8), q, alpha);
+    const double first = 0.5625, second = 0.5625, cy = 0.125;
+    const AeroCoefficients expected = form == AeroForm::lift_drag ? from_lift_drag(first, second, cy, alpha)
+                                                                  : from_axial_normal(first, second, cy, alpha);
+    EXPECT_EQ(form == AeroForm::lift_drag ? f.coefficients.cd : f.coefficients.ca, first);
+    EXPECT_EQ(form == AeroForm::lift_drag ? f.coefficients.cl : f.coefficients.cn, second);
+    EXPECT_EQ(f.coefficients.cy, cy);
+    EXPECT_NEAR(f.coefficients.cd, expected.cd, tol);
+    EXPECT_NEAR(f.coefficients.cl, expected.cl, tol);
+    EXPECT_NEAR(f.coefficients.ca, expected.ca, tol);
+    EXPECT_NEAR(f.coefficients.cn, expected.cn, tol);
+    EXPECT_NEAR(f.drag_N, q * 2.0 * expected.cd, 1e-11);
+    EXPECT_EQ(f.side_N, q * 2.0 * cy);
+  }
+}
+
 // The relative wind's direction in body axes at angle of attack a and sideslip b (Eq. V-19).
 Vec3 wind_B(double a, double b) { return {std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b)}; }
 
@@ -279,6 +315,28 @@ TEST(MakeAerodynamics, ReportsEveryProblemWithTheFormsInputNames) {
   EXPECT_EQ(diags.items()[1].key_path, "CNT(1) / $TABLE 'CN0' / ARGS(1)");
   EXPECT_EQ(diags.items()[2].key_path, "CYT(1) / $TABLE 'CY0' / ARGS(1)");
   EXPECT_EQ(aero_form_name(AeroForm::axial_normal), "AXIALNORMAL");
+}
+
+TEST(MakeAerodynamics, ScaleFactorsMustBePositiveAndAreNamedByTheForm) {
+  // A dispersion may draw a scale factor <= 0; the model refuses it under the form's own name.
+  AerodynamicsSettings s;
+  s.form = AeroForm::axial_normal;
+  s.reference_area_m2 = 1.0;
+  s.lift_or_normal_scale = -0.1;
+  s.side_scale = 0.0;
+  Diagnostics diags;
+  EXPECT_FALSE(make_aerodynamics(s, diags).has_value());
+  ASSERT_EQ(diags.items().size(), 2u);
+  EXPECT_EQ(diags.items()[0].message, "AERO = 'AXIALNORMAL': CNSCL = -0.1 is invalid; it must be a finite number > 0");
+  EXPECT_EQ(diags.items()[1].key_path, "CYSCL");
+  s.form = AeroForm::lift_drag;
+  s.lift_or_normal_scale = 1.0;
+  s.side_scale = 1.0;
+  s.drag_or_axial_scale = std::numeric_limits<double>::infinity();
+  Diagnostics infinite;
+  EXPECT_FALSE(make_aerodynamics(s, infinite).has_value());
+  ASSERT_EQ(infinite.items().size(), 1u);
+  EXPECT_EQ(infinite.items()[0].key_path, "CDSCL");
 }
 
 }  // namespace

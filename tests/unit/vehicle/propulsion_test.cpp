@@ -99,6 +99,58 @@ TEST(Propulsion, JetThrustAndFlowScaleWithPressureAndTemperatureRatios) {
   EXPECT_EQ(out.vacuum_thrust_N, 0.0);
 }
 
+TEST(Propulsion, ThrustScaleKeepsTheIspAndIspScaleKeepsTheThrust) {
+  // THRSCL = k_T multiplies the vacuum thrust and the flow (the vacuum Isp stays), ISPSCL = k_I
+  // divides the flow (the thrust stays): for a rocket with ISPV, one with tables, and a jet, at
+  // the throttle 0.8, in vacuum (a rocket's T = T_vac), at 11 km (a jet's) and at sea level (the
+  // back-pressure A_E p stays).
+  EngineSettings with_tables;
+  with_tables.vacuum_thrust_table = constant_spec("TV", "TIME", 1500.0);
+  with_tables.flow_rate_table = constant_spec("WD", "TIME", 6.0);
+  with_tables.exit_area_m2 = 0.01;
+  EngineSettings jet;
+  jet.kind = EngineKind::jet;
+  jet.corrected_thrust_table = constant_spec("TJ", "TIME", 4.0e4);
+  jet.corrected_flow_table = constant_spec("WJ", "TIME", 9.0);
+  for (const EngineSettings& engine : {rocket(1.0e5, 320.0, 0.2), with_tables, jet}) {
+    PropulsionSettings settings;
+    settings.throttle = 0.8;
+    settings.engines = {engine};
+    for (const double p : {engine.kind == EngineKind::jet ? 22632.06 : 0.0, 101325.0}) {
+      SCOPED_TRACE(testing::Message() << (engine.kind == EngineKind::jet ? "jet" : "rocket") << " at p = " << p);
+      const PropulsionOutput nominal = evaluate_propulsion(build(settings), VariableValues{}, p, 288.15);
+      settings.thrust_scale = 1.1;
+      const PropulsionOutput thrust = evaluate_propulsion(build(settings), VariableValues{}, p, 288.15);
+      settings.thrust_scale = 1.0;
+      settings.isp_scale = 1.25;
+      const PropulsionOutput isp = evaluate_propulsion(build(settings), VariableValues{}, p, 288.15);
+      settings.isp_scale = 1.0;
+      EXPECT_GT(nominal.thrust_N, 0.0);
+      EXPECT_DOUBLE_EQ(thrust.vacuum_thrust_N, 1.1 * nominal.vacuum_thrust_N);
+      EXPECT_DOUBLE_EQ(thrust.pressure_thrust_loss_N, nominal.pressure_thrust_loss_N);
+      EXPECT_DOUBLE_EQ(thrust.thrust_N + thrust.pressure_thrust_loss_N,
+                       1.1 * (nominal.thrust_N + nominal.pressure_thrust_loss_N));
+      EXPECT_DOUBLE_EQ(thrust.weight_flow_N_s, 1.1 * nominal.weight_flow_N_s);
+      EXPECT_DOUBLE_EQ(isp.thrust_N, nominal.thrust_N);
+      EXPECT_DOUBLE_EQ(isp.vacuum_thrust_N, nominal.vacuum_thrust_N);
+      EXPECT_DOUBLE_EQ(isp.weight_flow_N_s, nominal.weight_flow_N_s / 1.25);
+    }
+  }
+}
+
+TEST(Propulsion, ScaleFactorsMustBePositive) {
+  PropulsionSettings settings;
+  settings.engines = {rocket(1000.0, 250.0)};
+  settings.thrust_scale = 0.0;
+  settings.isp_scale = -2.0;
+  Diagnostics d;
+  EXPECT_FALSE(make_propulsion(settings, d).has_value());
+  ASSERT_EQ(d.items().size(), 2u);
+  EXPECT_EQ(d.items()[0].id, "PROPULSION_SCALE_INVALID");
+  EXPECT_EQ(d.items()[0].message, "THRSCL = 0 is invalid; it must be finite and > 0");
+  EXPECT_EQ(d.items()[1].message, "ISPSCL = -2 is invalid; it must be finite and > 0");
+}
+
 TEST(Propulsion, EnginesOffAreLeftOut) {
   PropulsionSettings settings;
   settings.engines = {rocket(1000.0, 250.0)};

@@ -26,6 +26,7 @@ struct WindComponentSettings {
   std::optional<math::TableSpec> north_m_s;
   std::optional<math::TableSpec> east_m_s;
   std::optional<math::TableSpec> down_m_s;  // w_w: positive DOWN (G-frame z); an updraft is negative
+  double scale = 1.0;                       // WNDSCL: multiplies the wind vector (> 0)
 };
 
 // Speed V_w, azimuth Az_w (clockwise from North) and the down component w_w (Eq. IV-16).
@@ -34,6 +35,7 @@ struct WindSpeedAzimuthSettings {
   math::TableSpec azimuth_rad;  // interpolated as given: a table crossing North must unwrap it
   std::optional<math::TableSpec> down_m_s;
   double azimuth_bias_rad = kMeteorologicalAzimuthBias_rad;
+  double scale = 1.0;  // WNDSCL: multiplies the wind vector (> 0)
 };
 
 using WindSettings = std::variant<CalmWindSettings, WindComponentSettings, WindSpeedAzimuthSettings>;
@@ -42,7 +44,8 @@ class Wind {
  public:
   Wind() = default;  // calm
 
-  // The wind relative to the planet in G components (m/s) at the tables' argument value.
+  // The wind relative to the planet in G components (m/s) at the tables' argument value, times
+  // the settings' scale.
   [[nodiscard]] Vec3 wind_G(double argument) const;
 
   [[nodiscard]] bool calm() const { return mode_ == Mode::calm; }
@@ -60,11 +63,13 @@ class Wind {
   std::optional<math::Table1D> second_;  // east or azimuth
   std::optional<math::Table1D> down_;
   double azimuth_bias_rad_ = 0.0;
+  double scale_ = 1.0;
   std::string argument_name_;
 };
 
 // The wind model, or nothing with every problem appended to `out`: each table must be valid with
-// one argument, all tables must name the same argument, and the speed/azimuth form needs both.
+// one argument, all tables must name the same argument, the speed/azimuth form needs both, and the
+// scale must be finite and > 0.
 [[nodiscard]] std::optional<Wind> make_wind(const WindSettings& settings, Diagnostics& out);
 
 // Throwing convenience: DiagnosticError with the first problem.

@@ -60,7 +60,7 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
     {"WZI", D::speed, "velocity", "wind velocity in the inertial frame, Z component", ComputedAt::state},
     // air data
     {"PRES", D::pressure, "air data", "atmospheric pressure", ComputedAt::state},
-    {"DENS", D::density, "air data", "atmospheric density", ComputedAt::state},
+    {"DENS", D::density, "air data", "atmospheric density, times the scale factor ATMSCL", ComputedAt::state},
     {"TEMP", D::temperature, "air data", "atmospheric temperature (POST's ATEM)", ComputedAt::state},
     {"CS", D::speed, "air data", "speed of sound", ComputedAt::state},
     {"MACH", D::dimensionless, "air data", "Mach number, airspeed over the speed of sound", ComputedAt::state},

@@ -44,6 +44,9 @@ struct FlightModel {
   planet::Spheroid spheroid;
   planet::GravityField gravity;
   std::shared_ptr<const atmosphere::Atmosphere> atmosphere;  // never null
+  // ATMSCL: multiplies the atmosphere's density, so DENS and everything computed from it (DYNP,
+  // REYNO, the aerodynamic forces, the heating rates); pressure, temperature and speed of sound stay.
+  double density_scale = 1.0;
   atmosphere::Wind wind;
   VariableId wind_argument{};  // the variable the wind tables take (ALTITO unless they name one)
   vehicle::AerodynamicsModel aerodynamics;

@@ -1,7 +1,8 @@
 #pragma once
 // A phase's environment from its deck inputs (STYLE.md P2): the planet (PLANET and its overrides
 // RE RP OMEGA MU J2 J3 J4), the gravity model (GRAV), the atmosphere (ATMOS and its inputs) and
-// the winds (WINDN WINDE WINDD, or WINDS WINDAZ WINDD, with WINDAB), as the models' own settings.
+// the winds (WINDN WINDE WINDD, or WINDS WINDAZ WINDD, with WINDAB and WNDSCL), as the models' own
+// settings, and the density scale factor ATMSCL.
 
 #include <optional>
 
@@ -19,11 +20,13 @@ struct EnvironmentSettings {
   planet::GravitySettings gravity;
   atmosphere::AtmosphereSettings atmosphere;
   atmosphere::WindSettings wind;
+  double density_scale = 1.0;  // ATMSCL: multiplies the atmosphere's density (FlightModel::density_scale)
 };
 
 // The settings of `phase`, or nothing with every problem appended to `out` (each at the input
 // that causes it): a model's missing input, two forms of the wind, an atmosphere table whose
-// argument is not ALTITO, a planet the models cannot fly.
+// argument is not ALTITO, a planet the models cannot fly, a scale factor not > 0 (set by a search
+// or a dispersion: the deck reader checks the deck's own).
 [[nodiscard]] std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const Phase& phase,
                                                                       Diagnostics& out);
 

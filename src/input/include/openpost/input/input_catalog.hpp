@@ -163,6 +163,10 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     typed_input("WINDAZ", V::table_name).of(D::angle).about("atmosphere", "wind azimuth table, clockwise from North (with WINDS)"),
     real_input("WINDAB", D::angle).defaults("180.0")
         .about("atmosphere", "wind azimuth bias: 180 for meteorological data (wind FROM the azimuth), 0 for vectors (TOWARD)"),
+    real_input("ATMSCL").above(0.0).defaults("1.0")
+        .about("atmosphere", "density scale factor: multiplies the density of every model, so DENS, DYNP, REYNO, the aerodynamic forces and the heating rates (not the pressure, temperature or speed of sound) (OpenPOST input)"),
+    real_input("WNDSCL").above(0.0).defaults("1.0")
+        .about("atmosphere", "wind scale factor: multiplies the wind vector of the wind tables, every component (OpenPOST input)"),
     // ---- $GENDAT: vehicle ---------------------------------------------------------------------
     real_input("WGTSG", D::force).above(0.0).about("vehicle", "stage weight (mass x g0)"),
     real_input("WPLD", D::force).at_least(0.0).defaults("0.0").about("vehicle", "payload weight"),
@@ -175,6 +179,16 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     typed_input("CYT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "side-force coefficient tables (summed)"),
     typed_input("CAT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "axial-force coefficient tables (summed)"),
     typed_input("CNT", V::table_name).of(D::dimensionless).array(kMaxAeroTables).about("vehicle", "normal-force coefficient tables (summed)"),
+    real_input("CDSCL").above(0.0).defaults("1.0")
+        .about("vehicle", "AERO = 'LIFTDRAG': scale factor multiplying C_D, the sum of the CDT tables (Eqs. V-15, V-16) (OpenPOST input)"),
+    real_input("CLSCL").above(0.0).defaults("1.0")
+        .about("vehicle", "AERO = 'LIFTDRAG': scale factor multiplying C_L, the sum of the CLT tables (Eqs. V-15, V-16) (OpenPOST input)"),
+    real_input("CASCL").above(0.0).defaults("1.0")
+        .about("vehicle", "AERO = 'AXIALNORMAL': scale factor multiplying C_A, the sum of the CAT tables (Eqs. V-15, V-16) (OpenPOST input)"),
+    real_input("CNSCL").above(0.0).defaults("1.0")
+        .about("vehicle", "AERO = 'AXIALNORMAL': scale factor multiplying C_N, the sum of the CNT tables (Eqs. V-15, V-16) (OpenPOST input)"),
+    real_input("CYSCL").above(0.0).defaults("1.0")
+        .about("vehicle", "scale factor multiplying C_Y, the sum of the CYT tables, in either form (OpenPOST input)"),
     real_input("ALPHA", D::angle).defaults("0.0").about("attitude", "angle of attack (constant in the phase)"),
     real_input("BETA", D::angle).defaults("0.0").about("attitude", "sideslip angle (constant in the phase)"),
     real_input("BNKANG", D::angle).defaults("0.0").about("attitude", "bank angle (constant in the phase)"),

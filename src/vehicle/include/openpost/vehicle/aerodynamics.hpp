@@ -42,6 +42,11 @@ struct AerodynamicsSettings {
   std::vector<math::TableSpec> drag_or_axial;   // CDT (lift_drag) or CAT (axial_normal)
   std::vector<math::TableSpec> lift_or_normal;  // CLT or CNT
   std::vector<math::TableSpec> side;            // CYT
+  // Scale factors multiplying each whole sum (Eqs. V-15, V-16), for dispersions: CDSCL or CASCL,
+  // CLSCL or CNSCL, CYSCL.
+  double drag_or_axial_scale = 1.0;
+  double lift_or_normal_scale = 1.0;
+  double side_scale = 1.0;
 };
 
 struct AerodynamicsModel {
@@ -51,11 +56,14 @@ struct AerodynamicsModel {
   CoefficientSum drag_or_axial;   // C_D or C_A
   CoefficientSum lift_or_normal;  // C_L or C_N
   CoefficientSum side;            // C_Y
+  double drag_or_axial_scale = 1.0;  // the settings' scale factors
+  double lift_or_normal_scale = 1.0;
+  double side_scale = 1.0;
 };
 
-// Validates and builds. Problems: AERO_SETTING_INVALID for SREF not > 0 (unless AERO = 'NONE') or
-// LREF negative or not finite, and those of make_coefficient_sum for each coefficient. Under
-// AERO = 'NONE' the tables are ignored and every coefficient is 0.
+// Validates and builds. Problems: AERO_SETTING_INVALID for SREF or a scale factor not > 0 (unless
+// AERO = 'NONE') or LREF negative or not finite, and those of make_coefficient_sum for each
+// coefficient. Under AERO = 'NONE' the tables are ignored and every coefficient is 0.
 [[nodiscard]] std::optional<AerodynamicsModel> make_aerodynamics(const AerodynamicsSettings& settings,
                                                                  Diagnostics& out);
 
@@ -81,7 +89,7 @@ struct AeroForces {
   Vec3 force_B_N = Vec3::Zero();  // Eq. V-21 (FAXB, FAYB, FAZB)
 };
 
-// The coefficients of `model` at `values` (Eqs. V-15, V-16), converted to the other form
+// The coefficients of `model` at `values` (Eqs. V-15, V-16, each times its scale factor), converted to the other form
 // (Eq. V-14), and the forces (Eq. V-21) at the dynamic pressure q = rho V_A^2 / 2 (Eq. V-17) and
 // the angle of attack alpha = atan2(V_A,zB, V_A,xB) (Eqs. V-18, V-19; math::attack_and_sideslip).
 // The caller has put every argument and multiplier variable of the tables, ALPHA and DYNP among

@@ -44,10 +44,14 @@ inline constexpr MessageSpec engine_data_conflict{
 inline constexpr MessageSpec engine_setting_invalid{
     "PROPULSION_SETTING_INVALID", Severity::error, "engine {0}: {1} = {2} is invalid; it must be {3}"};
 
+// {0} input (THRSCL or ISPSCL), {1} value
+inline constexpr MessageSpec propulsion_scale_invalid{
+    "PROPULSION_SCALE_INVALID", Severity::error, "{0} = {1} is invalid; it must be finite and > 0"};
+
 inline constexpr std::array all_messages{
     aero_too_many_tables,          aero_table_arguments_missing, aero_table_argument_unknown,
     aero_table_multiplier_unknown, aero_setting_invalid,         engine_data_missing,
-    engine_data_conflict,          engine_setting_invalid,
+    engine_data_conflict,          engine_setting_invalid,       propulsion_scale_invalid,
 };
 
 }  // namespace openpost::vehicle::messages

@@ -9,6 +9,10 @@
 //            W_dot_i = delta sqrt(theta) eta (W_dot/(delta sqrt(theta)))_i,  theta = T_atm / T_SL  (V-12)
 //   F_TB = sum T_i (cos i_y cos i_p, sin i_y, cos i_y sin i_p)              (Eq. V-13)
 //
+// For dispersions, the scale factors k_T (THRSCL) and k_I (ISPSCL) of every engine multiply the
+// vacuum thrust T_vac (a jet's T) by k_T and the flow W_dot by k_T / k_I: thrust at constant Isp,
+// Isp at constant thrust. The back-pressure A_E p does not scale.
+//
 // with eta the throttle, T_vac the vacuum thrust (a constant or a table), Isp_vac the vacuum
 // specific impulse, A_E the nozzle exit area, p and T_atm the ambient pressure and temperature,
 // and i_p, i_y the engine's incidence (gimbal) angles in pitch and yaw. docs/propulsion.md
@@ -65,6 +69,8 @@ struct PropulsionSettings {
   std::vector<EngineSettings> engines;       // the engines defined, on or off
   double throttle = 1.0;                     // eta (ETA)
   std::optional<math::TableSpec> throttle_table;  // ETAT: eta from a table, instead of ETA
+  double thrust_scale = 1.0;                 // k_T (THRSCL), every engine's
+  double isp_scale = 1.0;                    // k_I (ISPSCL), every engine's
 };
 
 // The engine as flown: the same data with its tables built.
@@ -81,6 +87,8 @@ struct Engine {
   Vec3 direction_B = Vec3::UnitX();    // the unit thrust direction of Eq. V-13 at those angles
   Vec3 gimbal_point_R_m = Vec3::Zero();  // static trim: where the thrust acts, frame R
   bool trims = false;                    // static trim sets its gimbal angles
+  double thrust_scale = 1.0;             // k_T and k_I of the settings
+  double isp_scale = 1.0;
 };
 
 // The gimbal angles static trim gives the trimming engines (Eqs. VI-21, VI-25); a plane it does
@@ -99,13 +107,14 @@ struct PropulsionModel {
 
 // Validates and builds; only the engines that are on are kept. Problems (PROPULSION_*): a rocket
 // without vacuum thrust or without Isp or flow table, both a constant and a table, a jet without
-// its two tables, a negative or non-finite constant, and those of the tables (make_coefficient_sum).
+// its two tables, a negative or non-finite constant, a scale factor not > 0, and those of the
+// tables (make_coefficient_sum).
 [[nodiscard]] std::optional<PropulsionModel> make_propulsion(const PropulsionSettings& settings, Diagnostics& out);
 
 struct PropulsionOutput {
   double throttle = 1.0;                // eta
   double thrust_N = 0.0;                // sum of the engines' thrust magnitudes, T_R + T_J
-  double vacuum_thrust_N = 0.0;         // eta sum T_vac,i of the rockets (the ideal velocity's, Eq. VII-28)
+  double vacuum_thrust_N = 0.0;         // eta k_T sum T_vac,i of the rockets (the ideal velocity's, Eq. VII-28)
   double pressure_thrust_loss_N = 0.0;  // sum A_E,i p (the back-pressure loss, Eq. VII-28)
   double weight_flow_N_s = 0.0;         // propellant consumed per second (positive); W_dot = -this
   Vec3 force_B_N = Vec3::Zero();        // Eq. V-13 times the mass (FTXB, FTYB, FTZB)
@@ -125,7 +134,7 @@ struct PropulsionOutput {
 // One engine's share of evaluate_propulsion, at the throttle `eta` (throttle_setting).
 struct EngineOutput {
   double thrust_N = 0.0;          // T_i
-  double vacuum_thrust_N = 0.0;   // eta T_vac,i (rockets)
+  double vacuum_thrust_N = 0.0;   // eta k_T T_vac,i (rockets)
   double back_pressure_N = 0.0;   // A_E,i p (rockets)
   double weight_flow_N_s = 0.0;
 };

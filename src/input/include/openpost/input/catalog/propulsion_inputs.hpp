@@ -56,6 +56,10 @@ inline constexpr auto kPropulsionInputs = std::to_array<InputSpec>({
         .about("propulsion", "throttle setting eta, multiplying every engine's vacuum thrust and flow (Eqs. V-6, V-8)"),
     typed_input("ETAT", V::table_name).of(D::dimensionless)
         .about("propulsion", "throttle table (any arguments), instead of ETA"),
+    real_input("THRSCL").above(0.0).defaults("1.0")
+        .about("propulsion", "thrust scale factor at constant Isp: multiplies every engine's vacuum thrust (a jet's thrust) and its flow; not the back-pressure A_E p (OpenPOST input)"),
+    real_input("ISPSCL").above(0.0).defaults("1.0")
+        .about("propulsion", "specific impulse scale factor at constant thrust: divides every engine's flow (OpenPOST input)"),
     // ---- instantaneous velocity additions (Eqs. VI-15 to VI-17) -----------------------------------
     real_input("DELV", D::speed).at_least(0.0).at(S::event)
         .about("impulse", "velocity added at this event along the thrust direction; its propellant from the rocket equation (Eq. VI-16)"),
