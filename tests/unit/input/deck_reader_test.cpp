@@ -263,8 +263,8 @@ TEST(DeckReader, JettisonGivenTwiceOrAtAnEventNotEarlierIsAnError) {
 // only) or at least 1 us, as DT.
 TEST(DeckReader, ThePrintIntervalIsZeroOrAtLeastOneMicrosecond) {
   const auto read_with = [](std::string_view prnc, Diagnostics& d) {
-    return read_deck_text(fmt::format("$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, VELR = 0.0, FESN = 1,\n"
-                                      "  PRNC = {} $END\n",
+    return read_deck_text(fmt::format("$GENDAT GDLAT = 1.0, LONG = 0.0, ALTITO = 5.0, VELR = 0.0, FESN = 2,\n"
+                                      "  PRNC = {} $END\n$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END\n",
                                       prnc),
                           "print.deck", d);
   };
