@@ -32,10 +32,11 @@ mpi_ranks)
   ;;
 kill_resume | interrupt_resume)
   signal=KILL; [ "$case" = interrupt_resume ] && signal=INT
-  "$openpost" run "$deck" -o part -j 2 >/dev/null 2>err.txt &
+  "$openpost" run "$deck" -o part -j 1 >/dev/null 2>err.txt &
   pid=$!
-  # Until some samples are done (the progress line), then the signal.
-  for _ in $(seq 300); do grep -q 'samples (' err.txt 2>/dev/null && break; sleep 0.02; done
+  # Until some samples are in the journal, then the signal.
+  journal=.part.openpost-new/samples.journal.csv
+  for _ in $(seq 1000); do [ "$(grep -c '^[0-9]' $journal 2>/dev/null)" -ge 100 ] && break; sleep 0.01; done
   kill -$signal $pid || fail "the run ended before the signal"
   wait $pid || true
   if [ "$signal" = INT ]; then
