@@ -16,6 +16,7 @@
 #include <sstream>
 #include <string>
 
+#include "case6_deck.hpp"
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/input/monte_definition.hpp"
@@ -30,16 +31,12 @@ namespace {
 
 using namespace openpost;
 
-constexpr const char* kCase6Monte = R"($GENDAT
-  UNITS = 'ENGLISH', PLANET = 'WGS84', GRAV = 'J2', ATMOS = 'US1976',
-  GDLAT = 0.0, LONG = 0.0, ALTITO = 30000.0, VELR = 0.0,
-  WGTSG = 32.174049, SREF = 0.1963495, AERO = 'LIFTDRAG', CDT = 'CD_SPHERE',
-  INTEG = 'RK4', DT = 0.1, PRNC = 0.5, FESN = 100,
-$END
-$GENDAT  EVENT = 100, CRITR = 'TIME', VALUE = 30.0  $END
-$TABLE   NAME = 'CD_SPHERE', ARGS = 'MACH', X = 0.0, 10.0, F = 0.1, 0.1  $END
-$MONTE NSAMP = 200, DISVR = 'ALTITO', 'WGTSG', DISSIG = 100.0, 0.5, MCVR = 'ALTITO', 'VELR', MCEV = 100.0, 100.0 $END
-)";
+// Case 6 with two inputs dispersed and its impact recorded.
+std::string case6_monte() {
+  return std::string(bench::kCase6Deck) +
+         "$MONTE NSAMP = 200, DISVR = 'ALTITO', 'WGTSG', DISSIG = 100.0, 0.5, MCVR = 'ALTITO', 'VELR',\n"
+         "  MCEV = 100.0, 100.0 $END\n";
+}
 
 std::string ascent_monte() {
   std::ifstream in(OPENPOST_EXAMPLES_DIR "/delta3_ascent.deck");
@@ -92,7 +89,7 @@ void machinery(benchmark::State& state, const input::Deck& deck) {
 }
 
 const input::Deck& case6() {
-  static const input::Deck deck = read(kCase6Monte);
+  static const input::Deck deck = read(case6_monte());
   return deck;
 }
 const input::Deck& ascent() {

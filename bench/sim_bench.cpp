@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "case6_deck.hpp"
 #include "openpost/core/diagnostic.hpp"
 #include "openpost/dynamics/equations_of_motion.hpp"
 #include "openpost/dynamics/state_layout.hpp"
@@ -33,15 +34,7 @@ namespace {
 
 using namespace openpost;
 
-constexpr const char* kCase6Deck = R"($GENDAT
-  UNITS = 'ENGLISH', PLANET = 'WGS84', GRAV = 'J2', ATMOS = 'US1976',
-  GDLAT = 0.0, LONG = 0.0, ALTITO = 30000.0, VELR = 0.0,
-  WGTSG = 32.174049, SREF = 0.1963495, AERO = 'LIFTDRAG', CDT = 'CD_SPHERE',
-  INTEG = 'RK4', DT = 0.1, PRNC = 0.5, FESN = 100,
-$END
-$GENDAT  EVENT = 100, CRITR = 'TIME', VALUE = 30.0  $END
-$TABLE   NAME = 'CD_SPHERE', ARGS = 'MACH', X = 0.0, 10.0, F = 0.1, 0.1  $END
-)";
+using bench::kCase6Deck;
 
 input::Deck read(const std::string& text, const char* name) {
   Diagnostics out;
