@@ -121,6 +121,9 @@ class Flight {
     if (++phase_steps_ > options_.max_steps_per_phase)
       return fail(make_diagnostic(messages::too_many_steps, number_text(setup_->event_number), t_,
                                   options_.max_steps_per_phase));
+    if (result_.steps >= options_.max_steps)
+      return fail(make_diagnostic(messages::too_many_steps_in_flight, number_text(setup_->event_number), t_,
+                                  options_.max_steps));
     if (watches_.empty())
       return fail(make_diagnostic(messages::no_event_left, number_text(setup_->event_number), t_,
                                   number_text(schedule_->spec(schedule_->final_index()).number)));

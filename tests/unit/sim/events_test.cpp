@@ -182,6 +182,26 @@ $GENDAT EVENT = 2, CRITR = 'ALTITO', VALUE = -1.0E12 $END
   EXPECT_NE(result.reason.find("phase of event 1"), std::string::npos) << result.reason;
 }
 
+TEST(FlightFailure, ManyShortPhasesStopAtTheStepLimitOfTheWholeFlight) {
+  // A repeating event starts a phase every second, two steps each: far within the phase limit.
+  FlightOptions options;
+  options.max_steps = 100;
+  const FlightResult result = test::fly_deck(test::read_test_deck(R"($GENDAT
+  PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'NONE', GDLAT = 0, LONG = 0, ALTITO = 400000.0,
+  VELI = 7668.6, DT = 0.5, FESN = 3,
+$END
+$GENDAT EVENT = 2, EVTYPE = 'REPEATING', CRITR = 'TIME', VALUE = 1.0, REPINC = 1.0, REPNUM = 1000 $END
+$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 2000.0 $END
+)"),
+                                  nullptr, options);
+  EXPECT_EQ(result.end, FlightEnd::failed);
+  ASSERT_TRUE(result.failure.has_value());
+  EXPECT_EQ(result.failure->id, "SIM_TOO_MANY_STEPS_IN_FLIGHT");
+  EXPECT_EQ(result.steps, 100u);
+  EXPECT_GE(result.events.size(), 40u);  // event 1 and each occurrence of event 2
+  EXPECT_NE(result.reason.find("phase of event 2"), std::string::npos) << result.reason;
+}
+
 TEST(FlightFailure, ATableOutsideItsRangeUnderErrorNamesPhaseTimeAndTable) {
   const FlightResult result = fly_text(R"($GENDAT
   PLANET = 'SPHERE', GRAV = 'POINT', ATMOS = 'US1976', GDLAT = 0, LONG = 0, ALTITO = 1000.0,

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -72,6 +73,9 @@ struct FlightOptions {
   // A phase that takes more steps stops with SIM_TOO_MANY_STEPS (an event never reached); at
   // ~1 us a step, the default is ~20 s of computing.
   std::size_t max_steps_per_phase = 20'000'000;
+  // A flight that takes more steps in all stops with SIM_TOO_MANY_STEPS_IN_FLIGHT: its phases can
+  // be many (a repeating event starts one at each occurrence). The default: no bound.
+  std::size_t max_steps = std::numeric_limits<std::size_t>::max();
   // Called every `progress_every_steps` steps with the time and the event that began the phase,
   // for progress reports on long runs; empty: none.
   std::function<void(double time_s, double phase_event)> progress;

@@ -54,6 +54,11 @@ inline constexpr MessageSpec too_many_steps{
     "the phase of event {0} reached t = {1} s after {2} steps without its next event: the event "
     "is probably never reached (check CRITR and VALUE, or set MAXTIM)"};
 
+// {0} phase's event, {1} t (s), {2} step limit of the whole flight
+inline constexpr MessageSpec too_many_steps_in_flight{
+    "SIM_TOO_MANY_STEPS_IN_FLIGHT", Severity::error,
+    "the flight reached t = {1} s in the phase of event {0} after {2} steps, the most it may take in all"};
+
 // {0} the variable, {1} phase's event, {2} the reader, {3} why
 inline constexpr MessageSpec derivative_reads_auxiliary{
     "SIM_MODEL_READS_LATE_OUTPUT", Severity::error,
@@ -97,8 +102,8 @@ inline constexpr MessageSpec too_many_events_at_once{
     "event with REPINC = 0, or events whose criteria are all met at that instant (check REPINC, VALUE and CRTOL)"};
 
 inline constexpr std::array all_messages{
-    abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps, table_reads_forces,
-    derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid, no_transition, too_many_events_at_once,
+    abort_not_located, step_failed, phase_not_built, initial_state, no_event_left, too_many_steps,
+    too_many_steps_in_flight, table_reads_forces, derivative_reads_auxiliary, laplace_not_coasting, mass_change_invalid, no_transition, too_many_events_at_once,
     state_not_physical,
 };
 
