@@ -3,7 +3,7 @@
 # CMAKE_CXX_FLAGS); the fuzzer executables add -fsanitize=fuzzer for libFuzzer's main.
 #   openpost_namelist_fuzz  the NAMELIST reader (input::parse_namelist)
 #   openpost_check_fuzz     the whole check of `openpost check`: reader, binding, validation, flight settings
-#   openpost_flight_fuzz    the check, then the flight of a valid deck, a few steps to a phase
+#   openpost_flight_fuzz    the check, then the flight of a valid deck, bounded in steps
 option(OPENPOST_BUILD_FUZZERS "Build the libFuzzer targets and their bounded fuzz tests (clang)" OFF)
 if(NOT OPENPOST_BUILD_FUZZERS)
   return()
