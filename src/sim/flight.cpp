@@ -124,6 +124,9 @@ class Flight {
                                   options_.max_steps_per_phase));
     if (rows_ >= options_.max_rows)
       return fail(make_diagnostic(messages::too_many_rows, number_text(setup_->event_number), t_, options_.max_rows));
+    if (result_.steps >= options_.max_steps)
+      return fail(make_diagnostic(messages::too_many_steps_in_flight, number_text(setup_->event_number), t_,
+                                  options_.max_steps));
     if (watches_.empty())
       return fail(make_diagnostic(messages::no_event_left, number_text(setup_->event_number), t_,
                                   number_text(schedule_->spec(schedule_->final_index()).number)));

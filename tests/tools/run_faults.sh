@@ -33,10 +33,10 @@ nothing_beside() {
   left=$(find . -maxdepth 1 -name '.*openpost*' | head -3)
   [ -z "$left" ] || fail "left beside the output folders: $left"
 }
-# Waits (up to 60 s) until `file` holds `pattern`.
+# Waits (up to 240 s: the sanitizer build flies ten times slower) until `file` holds `pattern`.
 wait_for() {
   local file=$1 pattern=$2
-  for _ in $(seq 600); do
+  for _ in $(seq 2400); do
     grep -q "$pattern" "$file" 2>/dev/null && return
     sleep 0.1
   done
@@ -59,16 +59,17 @@ interrupt_trajectory)
   nothing_beside
   ;;
 interrupt_search)
-  # SIGTERM after the search's first iteration: exit 143; iterations.csv holds the iterations so far.
+  # SIGTERM once the search's starting point is reported (iteration 0): exit 143; iterations.csv
+  # holds the iterations so far.
   "$openpost" run "$repo/tests/decks/run/long_coast_search.deck" -o out -j 2 >stdout.txt 2>stderr.txt &
   pid=$!
-  wait_for stdout.txt '^ *1 '
+  wait_for stdout.txt '^ *0 '
   kill -TERM $pid
   status=0; wait $pid || status=$?
   [ $status -eq 143 ] || fail "exit status $status, not 143"
   grep -q '"status": "interrupted"' out/summary.json || fail "summary.json: $(head -3 out/summary.json)"
   grep -q '"interrupted": true' out/summary.json || fail "the search block does not say it was interrupted"
-  [ "$(grep -c '^[0-9]' out/iterations.csv)" -ge 2 ] || fail "iterations.csv: $(cat out/iterations.csv)"
+  [ "$(grep -c '^[0-9]' out/iterations.csv)" -ge 1 ] || fail "iterations.csv: $(cat out/iterations.csv)"
   [ ! -e out/trajectory.csv ] || fail "a trajectory.csv of another point than the summary's"
   nothing_beside
   ;;

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -78,6 +79,9 @@ struct FlightOptions {
   // gigabyte of trajectory.csv, 116 days of flight printed every second, which no analyst reads,
   // and a bound on the disk a PRNC far below what was meant fills.
   std::size_t max_rows = 10'000'000;
+  // A flight that takes more steps in all stops with SIM_TOO_MANY_STEPS_IN_FLIGHT: its phases can
+  // be many (a repeating event starts one at each occurrence). The default: no bound.
+  std::size_t max_steps = std::numeric_limits<std::size_t>::max();
   // Called every `progress_every_steps` steps with the time and the event that began the phase,
   // for progress reports on long runs; empty: none.
   std::function<void(double time_s, double phase_event)> progress;
