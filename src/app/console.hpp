@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cstdio>
 #include <system_error>
 #include <utility>
@@ -25,5 +26,20 @@ template <class... Args>
 void say(fmt::format_string<Args...> format, Args&&... args) {
   say(stdout, format, std::forward<Args>(args)...);
 }
+
+// When a progress line of a long run is due (standard error): at most one every 2 s, counted
+// from the clock's start; `final`, the run's last line, is always due.
+class ProgressClock {
+ public:
+  [[nodiscard]] bool due(bool final = false) {
+    const auto now = std::chrono::steady_clock::now();
+    if (!final && now - last_ < std::chrono::seconds(2)) return false;
+    last_ = now;
+    return true;
+  }
+
+ private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
 
 }  // namespace openpost::app

@@ -67,10 +67,8 @@ class MonteProgress {
   void sample_done(bool failed) {
     ++done_;
     failed_ += failed ? 1 : 0;
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::seconds(2) && already_ + done_ < total_) return;
-    last_ = now;
-    const double seconds = std::chrono::duration<double>(now - start_).count();
+    if (!clock_.due(already_ + done_ == total_)) return;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rate = static_cast<double>(done_) / std::max(seconds, 1e-9);
     say(stderr, "  ... {}/{} samples ({} not done), {:.1f} samples/s, about {:.0f} s left\n", already_ + done_, total_,
         failed_, rate, static_cast<double>(total_ - already_ - done_) / std::max(rate, 1e-9));
@@ -78,7 +76,8 @@ class MonteProgress {
 
  private:
   std::size_t total_, already_, done_ = 0, failed_ = 0;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_ = start_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  ProgressClock clock_;
 };
 
 }  // namespace

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <mutex>
 #include <optional>
@@ -129,9 +128,7 @@ class SearchProgress {
     options.stop = stop;
     options.progress = [this](double time_s, double phase_event) {
       const std::scoped_lock lock(mutex_);
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_report_ < std::chrono::seconds(2)) return;
-      last_report_ = now;
+      if (!clock_.due()) return;
       const long done = iterations_done_.load();
       say(stderr, "  ... {}: a trajectory at t = {:.3f} s, in the phase of event {}\n",
           done < 0 ? std::string("the starting point") : fmt::format("iteration {}", done + 1), time_s, phase_event);
@@ -142,7 +139,7 @@ class SearchProgress {
 
  private:
   std::mutex mutex_;
-  std::chrono::steady_clock::time_point last_report_ = std::chrono::steady_clock::now();
+  ProgressClock clock_;
   std::atomic<long> iterations_done_{-1};  // the last iteration reported (0: the starting point); -1: none
 };
 

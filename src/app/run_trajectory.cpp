@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <span>
 #include <string_view>
 #include <cstdio>
@@ -115,11 +114,9 @@ int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, c
   // On a long run, where the trajectory is, every few seconds (standard error).
   sim::FlightOptions options;
   options.stop = stop;
-  auto last_report = std::chrono::steady_clock::now();
+  ProgressClock clock;
   options.progress = [&](double time_s, double phase_event) {
-    const auto now = std::chrono::steady_clock::now();
-    if (now - last_report < std::chrono::seconds(2)) return;
-    last_report = now;
+    if (!clock.due()) return;
     say(stderr, "  ... t = {:.3f} s, in the phase of event {}\n", time_s, phase_event);
   };
   const sim::FlightResult result = sim::fly(flight, &rows, options);

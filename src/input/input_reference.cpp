@@ -70,4 +70,8 @@ std::string format_input_reference(const InputReference& ref) {
   return fmt::format("{}({})", spec.name, ref.element);
 }
 
+double referenced_value_si(InputId input, double bound, Dimension dimension, UnitSystem units) {
+  return input_spec(input).dimension_from.input.empty() ? bound : to_si(bound, dimension, units);
+}
+
 }  // namespace openpost::input

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "openpost/core/units.hpp"
 #include "openpost/input/schema.hpp"
 
 namespace openpost::input {
@@ -29,5 +30,10 @@ struct InputReference {
 
 // "PITPC(2)" or "WGTSG": the canonical spelling of a reference.
 [[nodiscard]] std::string format_input_reference(const InputReference& ref);
+
+// A $SEARCH or $MONTE value given for a referenced input (U, UMIN, DISSIG, ...) in SI: the binder
+// converted it in the input's own dimension, except where that dimension comes from another input
+// of the event (VALUE from CRITR), known only with the event: `dimension`, converted here.
+[[nodiscard]] double referenced_value_si(InputId input, double bound, Dimension dimension, UnitSystem units);
 
 }  // namespace openpost::input

@@ -33,12 +33,8 @@ MonteDefinition monte_definition(const Deck& deck) {
     d.element = ref->element;
     d.dimension = deck.phases[d.phase].inputs.dimension_of(ref->input, ref->element);
     d.distribution = choice(s, input_id("DISTYP"), choices::kDistributions, i);
-    // DISSIG, DISMIN and DISMAX are bound in the dimension of the input DISVR names; one whose
-    // dimension comes from another input of its event (VALUE from CRITR) is converted here.
-    const bool from_event = !input_spec(ref->input).dimension_from.input.empty();
     const auto si = [&](std::optional<double> x) {
-      const double value = x.value_or(0.0);
-      return from_event ? to_si(value, d.dimension, deck.units) : value;
+      return referenced_value_si(ref->input, x.value_or(0.0), d.dimension, deck.units);
     };
     d.nominal_si = deck.phases[d.phase].inputs.real(ref->input, ref->element).value_or(0.0);
     d.sigma_si = si(s.real(input_id("DISSIG"), i));

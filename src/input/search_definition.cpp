@@ -37,13 +37,9 @@ SearchDefinition search_definition(const Deck& deck) {
     v.input = ref->input;
     v.element = ref->element;
     v.dimension = deck.phases[v.phase].inputs.dimension_of(ref->input, ref->element);
-    // U, PERT, UMIN, UMAX and USCALE are bound in the dimension of the input INDVR names; one whose dimension comes
-    // from another input of its event (VALUE from CRITR) is known only here, so they are still
-    // in deck units and are converted now.
-    const bool from_event = !input_spec(ref->input).dimension_from.input.empty();
     const auto si = [&](std::optional<double> x) -> std::optional<double> {
-      if (!x || !from_event) return x;
-      return to_si(*x, v.dimension, deck.units);
+      if (!x) return x;
+      return referenced_value_si(ref->input, *x, v.dimension, deck.units);
     };
     v.start_si = si(s.real(input_id("U"), i))
                      .value_or(deck.phases[v.phase].inputs.real(ref->input, ref->element).value_or(0.0));
