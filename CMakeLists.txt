@@ -34,12 +34,27 @@ pkg_check_modules(Erfa REQUIRED IMPORTED_TARGET erfa)
 find_package(SUNDIALS 6 REQUIRED)
 # The search's perturbed trajectories run in parallel (GCC's libgomp; clang's libomp-dev).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# The Python package `openpost` (python/, docs/python.md): pybind11 and Debian's own Python (the
+# one its python3-numpy, -pandas and -matplotlib serve, not another python3 first on PATH). The
+# libraries are then compiled position-independent, as the extension module links them.
+option(OPENPOST_PYTHON "Build the Python package openpost (pybind11)" ON)
+if(OPENPOST_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 REQUIRED CONFIG)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 include(cmake/Warnings.cmake)
 include(cmake/LinkTimeOptimization.cmake)
 include(cmake/Domains.cmake)
 
 add_subdirectory(src)
+if(OPENPOST_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(OPENPOST_BUILD_TESTS)
   enable_testing()

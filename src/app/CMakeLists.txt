@@ -1,7 +1,7 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/openpost/app/version.hpp @ONLY)
 
-add_executable(openpost
-  main.cpp
+# The commands, as a library: the executable's main and the Python package (python/) call them.
+add_library(openpost_app STATIC
   commands.cpp
   deck_summary.cpp
   peak_help.cpp
@@ -10,16 +10,20 @@ add_executable(openpost
   run_search.cpp
   run_monte.cpp
   ranks.cpp)
-target_include_directories(openpost PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(openpost PRIVATE openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize openpost_montecarlo openpost_output openpost_warnings
-                      CLI11::CLI11 fmt::fmt)
-openpost_link_mode(openpost WHOLE_PROGRAM)
+target_include_directories(openpost_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(openpost_app PUBLIC openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize
+                      openpost_montecarlo openpost_output fmt::fmt PRIVATE openpost_warnings)
+openpost_lto_objects(openpost_app)
 # MPI (ranks.hpp): part of the normal build when Debian's OpenMPI is installed (scripts/install-deps).
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)
-  target_compile_definitions(openpost PRIVATE OPENPOST_WITH_MPI)
-  target_link_libraries(openpost PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(openpost_app PRIVATE OPENPOST_WITH_MPI)
+  target_link_libraries(openpost_app PUBLIC MPI::MPI_CXX)
 endif()
+
+add_executable(openpost main.cpp)
+target_link_libraries(openpost PRIVATE openpost_app openpost_warnings CLI11::CLI11 fmt::fmt)
+openpost_link_mode(openpost WHOLE_PROGRAM)
 
 # The reference pages of docs/ come from the program's own tables. `cmake --build <dir> --target docs`
 # rewrites them in the source tree; the test docs.up_to_date fails when they are stale.

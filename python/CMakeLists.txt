@@ -1,0 +1,23 @@
+# The Python package `openpost` (docs/python.md): the pure-Python modules of openpost/ and the
+# extension module openpost._openpost (bindings/, pybind11), assembled in <build>/python/openpost,
+# so that `PYTHONPATH=<build>/python /usr/bin/python3 -c "import openpost"` works after a build,
+# and installed by `cmake --install` into <prefix>/lib/python3/dist-packages.
+
+set(OPENPOST_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "The build tree's Python package folder")
+
+pybind11_add_module(_openpost MODULE NO_EXTRAS
+  bindings/module.cpp)
+target_link_libraries(_openpost PRIVATE openpost_app openpost_warnings fmt::fmt nlohmann_json::nlohmann_json)
+set_target_properties(_openpost PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${OPENPOST_PYTHON_DIR}/openpost)
+openpost_link_mode(_openpost PLAIN)
+
+# The pure-Python modules beside it (copied at each build, so an edit is seen without configuring).
+file(GLOB openpost_python_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openpost/*.py)
+add_custom_target(openpost_python_files ALL
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${OPENPOST_PYTHON_DIR}/openpost
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different ${openpost_python_sources} ${OPENPOST_PYTHON_DIR}/openpost/
+  COMMENT "Python package openpost in ${OPENPOST_PYTHON_DIR}")
+add_dependencies(_openpost openpost_python_files)
+
+install(TARGETS _openpost LIBRARY DESTINATION lib/python3/dist-packages/openpost)
+install(FILES ${openpost_python_sources} DESTINATION lib/python3/dist-packages/openpost)
