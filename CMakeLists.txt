@@ -36,7 +36,8 @@ find_package(SUNDIALS 6 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # The Python package `openpost` (python/, docs/python.md): pybind11 and Debian's own Python (the
 # one its python3-numpy, -pandas and -matplotlib serve, not another python3 first on PATH). The
-# libraries are then compiled position-independent, as the extension module links them.
+# domain libraries are then compiled position-independent, as the extension module links them
+# (cmake/Domains.cmake; the executables stay as they were).
 option(OPENPOST_PYTHON "Build the Python package openpost (pybind11)" ON)
 if(OPENPOST_PYTHON)
   if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
@@ -44,7 +45,11 @@ if(OPENPOST_PYTHON)
   endif()
   find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
   find_package(pybind11 2.10 REQUIRED CONFIG)
-  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  set(OPENPOST_PYTHON_EXECUTABLE ${Python3_EXECUTABLE})
+  set(OPENPOST_PYTHON_BUILD_DIR ${CMAKE_BINARY_DIR}/python)
+else()
+  set(OPENPOST_PYTHON_EXECUTABLE /usr/bin/python3)  # `openpost plot` etc. still run from the source tree
+  set(OPENPOST_PYTHON_BUILD_DIR "")
 endif()
 
 include(cmake/Warnings.cmake)

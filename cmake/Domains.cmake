@@ -74,7 +74,8 @@ function(openpost_add_domain domain)
     if("OpenMP::OpenMP_CXX" IN_LIST ARG_LIBS)
       set_property(GLOBAL APPEND PROPERTY OPENPOST_OPENMP_DOMAINS ${domain})
     endif()
-    set_target_properties(openpost_${domain} PROPERTIES UNITY_BUILD ${OPENPOST_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+    set_target_properties(openpost_${domain} PROPERTIES UNITY_BUILD ${OPENPOST_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8
+                          POSITION_INDEPENDENT_CODE ${OPENPOST_PYTHON})
   endif()
 endfunction()
 

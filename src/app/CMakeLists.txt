@@ -1,4 +1,5 @@
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/openpost/app/version.hpp @ONLY)
+configure_file(python_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/openpost/app/python_paths.hpp @ONLY)
 
 # The commands, as a library: the executable's main and the Python package (python/) call them.
 add_library(openpost_app STATIC
@@ -7,13 +8,17 @@ add_library(openpost_app STATIC
   peak_help.cpp
   interrupt.cpp
   run_trajectory.cpp
+  trajectory_outputs.cpp
+  monte_outputs.cpp
   run_search.cpp
   run_monte.cpp
-  ranks.cpp)
+  ranks.cpp
+  python_tools.cpp)
 target_include_directories(openpost_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(openpost_app PUBLIC openpost_core openpost_input openpost_sim openpost_scenario openpost_optimize
                       openpost_montecarlo openpost_output fmt::fmt PRIVATE openpost_warnings)
 openpost_lto_objects(openpost_app)
+set_target_properties(openpost_app PROPERTIES POSITION_INDEPENDENT_CODE ${OPENPOST_PYTHON})
 # MPI (ranks.hpp): part of the normal build when Debian's OpenMPI is installed (scripts/install-deps).
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)

@@ -3,12 +3,14 @@
 #include <CLI/CLI.hpp>
 
 #include <csignal>
+#include <cstdio>
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "commands.hpp"
+#include "python_tools.hpp"
 #include "ranks.hpp"
 #include "openpost/app/version.hpp"
 
@@ -56,6 +58,23 @@ int main(int argc, char** argv) {
   auto* vars = cli.add_subcommand("vars", "the variable dictionary: name, unit, meaning");
   vars->add_option("WORD", word, "show only variables whose name or meaning contains WORD");
 
+  // The Python package's tools on an output folder (docs/plots.md).
+  std::string folder;
+  std::optional<std::string> tool_output;
+  auto* plot = cli.add_subcommand("plot", "figures of a run's output folder (PNG and SVG; docs/plots.md)");
+  plot->add_option("OUTDIR", folder, "the output folder of openpost run")->required();
+  plot->add_option("-o,--output", tool_output, "folder of the figures (default: OUTDIR/plots)");
+  auto* report = cli.add_subcommand("report", "one self-contained HTML page of a run's output folder (docs/plots.md)");
+  report->add_option("OUTDIR", folder, "the output folder of openpost run")->required();
+  report->add_option("-o,--output", tool_output, "the page (default: OUTDIR/report.html)");
+  auto* export_track = cli.add_subcommand("export", "the ground track as KML (Google Earth) or CZML (Cesium)");
+  export_track->add_option("OUTDIR", folder, "the output folder of openpost run")->required();
+  bool kml = false, czml = false;
+  auto* kml_flag = export_track->add_flag("--kml", kml, "KML (default file: OUTDIR/trajectory.kml)");
+  auto* czml_flag = export_track->add_flag("--czml", czml, "CZML (default file: OUTDIR/trajectory.czml)");
+  kml_flag->excludes(czml_flag);
+  export_track->add_option("-o,--output", tool_output, "the file written");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::Success& e) {  // --help, --version
@@ -69,5 +88,17 @@ int main(int argc, char** argv) {
     return app::run_command(deck, overrides, out_dir, threads, {.resume = resume, .nominal = nominal}, ranks);
   if (check->parsed()) return app::check_command(deck, overrides);
   if (vars->parsed()) return app::vars_command(word);
+  std::vector<std::string> tool_arguments{folder};
+  if (tool_output) tool_arguments.insert(tool_arguments.end(), {"-o", *tool_output});
+  if (plot->parsed()) return app::python_tool_command("plot", tool_arguments);
+  if (report->parsed()) return app::python_tool_command("report", tool_arguments);
+  if (export_track->parsed()) {
+    if (!kml && !czml) {
+      std::fputs("openpost export: give --kml or --czml\n", stderr);
+      return app::kExitUsage;
+    }
+    tool_arguments.push_back(kml ? "--kml" : "--czml");
+    return app::python_tool_command("export", tool_arguments);
+  }
   return app::kExitUsage;
 }

@@ -13,13 +13,11 @@
 
 #include "commands.hpp"
 #include "console.hpp"
+#include "monte_outputs.hpp"
 #include "openpost/input/monte_definition.hpp"
 #include "openpost/montecarlo/runner.hpp"
-#include "openpost/montecarlo/statistics.hpp"
 #include "openpost/output/atomic_file.hpp"
-#include "openpost/output/run_summary.hpp"
 #include "openpost/output/samples_csv.hpp"
-#include "openpost/output/statistics_json.hpp"
 
 namespace openpost::app {
 
@@ -28,14 +26,6 @@ namespace {
 constexpr std::string_view kJournal = "samples.journal.csv";
 // Broadcast by rank 0 instead of the finished samples when it has no output folder.
 constexpr std::size_t kNoRun = static_cast<std::size_t>(-1);
-
-std::string event_text(double event) { return fmt::format("{}", event); }
-
-// 'PITPC(2)@2[deg]', 'ALTITO@3[ft]'; an output where the trajectory ended: 'ALTITO[ft]'.
-std::string header(std::string_view name, std::optional<double> event, std::string_view unit) {
-  const std::string at = event ? "@" + event_text(*event) : std::string();
-  return unit.empty() ? fmt::format("{}{}", name, at) : fmt::format("{}{}[{}]", name, at, unit);
-}
 
 // The rows a run into this folder finished: the journal a killed run left in the staging
 // folder, else the samples.csv an interrupted run published. Refused when its columns are not
@@ -84,13 +74,10 @@ class MonteProgress {
 int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const output::OutputFolder& folder,
               Ranks& ranks, std::size_t threads, const std::stop_token& stop, bool resume) {
   const input::MonteDefinition definition = input::monte_definition(deck);
-  std::vector<std::string> input_headers, output_headers;
-  for (const input::Dispersion& d : definition.dispersions)
-    input_headers.push_back(header(d.name, d.event, d.unit));
-  for (const input::MonteOutput& o : definition.outputs)
-    output_headers.push_back(header(variable_info(o.variable).name, o.event,
-                                    deck_unit(variable_info(o.variable).dimension, deck.units).symbol));
-  const std::string columns = output::samples_csv_header(input_headers, output_headers);
+  const MonteColumns monte = monte_columns(deck, definition);
+  const std::vector<std::string>& input_headers = monte.inputs;
+  const std::vector<std::string>& output_headers = monte.outputs;
+  const std::string& columns = monte.header;
 
   std::map<std::size_t, output::SampleRow> rows;
   try {
@@ -148,23 +135,12 @@ int run_monte(const input::Deck& deck, const sim::FlightSettings& nominal, const
   samples.write(columns);
   for (const output::SampleRow& row : sorted) samples.write(output::samples_csv_line(row));
   samples.commit();
-  const output::MonteStatistics stats = montecarlo::statistics(definition, sorted, output_headers, deck.units,
-                                                                 nominal.phases.front().model.planet.equatorial_radius_m);
-  output::write_file_atomically(folder.staged("statistics.json"), output::statistics_json(stats));
+  const MonteReport report = monte_report(deck, definition, monte, sorted,
+                                          nominal.phases.front().model.planet.equatorial_radius_m, complete);
+  output::write_file_atomically(folder.staged("statistics.json"), report.statistics_json);
   std::filesystem::remove(folder.staged(kJournal));
-
-  std::string counts;
-  for (const auto& [status, n] : stats.statuses)
-    if (n > 0) counts += fmt::format("{}{} {}", counts.empty() ? "" : ", ", n, status);
-  output::RunSummary summary;
-  summary.status = complete ? output::RunStatus::done : output::RunStatus::interrupted;
-  summary.reason = fmt::format("{} of {} samples flown{}: {}", sorted.size(), total,
-                               complete ? "" : " (interrupted: --resume flies the rest)", counts.empty() ? "none" : counts);
-  summary.deck = deck.path;
-  summary.overrides = deck.overrides;
-  summary.units = deck.units;
-  output::write_file_atomically(folder.staged("summary.json"), output::summary_json(summary));
-  say("{} ({} this run)\n", summary.reason, sorted.size() - kept);
+  output::write_file_atomically(folder.staged("summary.json"), report.summary_json);
+  say("{} ({} this run)\n", report.reason, sorted.size() - kept);
   return complete ? kExitDone : kExitInterrupted;
 }
 

@@ -22,6 +22,7 @@
 #include "openpost/scenario/flight_settings.hpp"
 #include "openpost/sim/flight.hpp"
 #include "openpost/sim/messages.hpp"
+#include "trajectory_outputs.hpp"
 
 namespace openpost::app {
 namespace {
@@ -30,23 +31,6 @@ namespace {
 bool is_atmosphere_name(std::string_view name) {
   const std::span<const std::string_view> models = atmosphere::atmosphere_names();
   return std::find(models.begin(), models.end(), name) != models.end();
-}
-
-// The print list, or, when no phase gives one, the state an analyst looks at first.
-std::vector<VariableId> printed_variables(const input::Deck& deck) {
-  std::vector<VariableId> variables = scenario::print_columns(deck);
-  if (variables.empty())
-    for (const char* name : {"TIME", "ALTITO", "GDLAT", "LONG", "VELI", "VELR", "GAMMAR", "AZVELR"})
-      variables.push_back(*find_variable(name));
-  return variables;
-}
-
-// INTG<i> carries the dimension of its integrand INTGV(i) (set in event 1), times seconds.
-output::Column column_of(const input::Deck& deck, VariableId variable) {
-  const std::optional<std::size_t> integral = user_integral_index(variable);
-  if (!integral) return output::dictionary_column(variable);
-  const std::optional<VariableId> integrand = deck.phases.front().inputs.variable(input::input_id("INTGV"), *integral + 1);
-  return output::Column{variable, integrand ? variable_info(*integrand).dimension : Dimension::dimensionless, true};
 }
 
 class CsvRows final : public sim::TrajectoryObserver {
@@ -79,25 +63,6 @@ void print_event_table(const sim::FlightResult& result, const std::vector<output
   }
 }
 
-output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& result,
-                              const std::vector<output::Column>& columns) {
-  output::RunSummary summary;
-  summary.status = result.end == sim::FlightEnd::final_event   ? output::RunStatus::done
-                   : result.end == sim::FlightEnd::interrupted ? output::RunStatus::interrupted
-                                                               : output::RunStatus::aborted;
-  summary.reason = result.failure ? fmt::format("{}: {}", result.failure->id, result.reason) : result.reason;
-  summary.deck = deck.path;
-  summary.overrides = deck.overrides;
-  summary.units = deck.units;
-  summary.clamped_lookups = result.clamp_counts;
-  for (const sim::EventOccurrence& e : result.events) {
-    output::EventRecord record{e.number, e.time_s, {}};
-    for (const output::Column& c : columns) record.values_si.emplace_back(c, e.values[c.variable]);
-    summary.events.push_back(std::move(record));
-  }
-  return summary;
-}
-
 }  // namespace
 
 int run_nominal(const input::Deck& deck, const sim::FlightSettings& flight, const output::OutputFolder& folder,
@@ -124,8 +89,7 @@ std::optional<std::filesystem::path> default_output_dir(const std::filesystem::p
 
 int run_trajectory(const input::Deck& deck, const sim::FlightSettings& flight, const output::OutputFolder& folder,
                    const std::stop_token& stop, const std::optional<output::SearchRecord>& search) {
-  std::vector<output::Column> columns;
-  for (VariableId v : printed_variables(deck)) columns.push_back(column_of(deck, v));
+  const std::vector<output::Column> columns = printed_columns(deck);
   CsvRows rows(folder.staged("trajectory.csv"), columns, deck.units);
   // On a long run, where the trajectory is, every few seconds (standard error).
   sim::FlightOptions options;

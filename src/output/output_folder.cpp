@@ -22,8 +22,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::array<std::string_view, 5> kRunFiles = {"trajectory.csv", "summary.json", "iterations.csv", "samples.csv",
-                                                      "statistics.json"};
+// A run's files, and those `openpost plot`, `report` and `export` derive from them (docs/plots.md),
+// which the next run's swap removes with the set they came from.
+constexpr std::array<std::string_view, 9> kRunFiles = {"trajectory.csv", "summary.json", "iterations.csv",
+                                                      "samples.csv",    "statistics.json", "plots",
+                                                      "report.html",    "trajectory.kml",  "trajectory.czml"};
 
 std::string system_reason() { return std::strerror(errno); }
 
