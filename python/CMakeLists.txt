@@ -7,7 +7,6 @@ set(OPENPOST_PYTHON_DIR ${OPENPOST_PYTHON_BUILD_DIR})
 
 pybind11_add_module(_openpost MODULE NO_EXTRAS
   bindings/module.cpp
-  bindings/deck_handle.cpp
   bindings/dictionary.cpp)
 target_link_libraries(_openpost PRIVATE openpost_app openpost_warnings fmt::fmt)
 set_target_properties(_openpost PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${OPENPOST_PYTHON_DIR}/openpost)

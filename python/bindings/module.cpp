@@ -11,12 +11,12 @@
 #include <variant>
 #include <vector>
 
-#include "deck_handle.hpp"
+#include "deck_session.hpp"
 #include "dictionary.hpp"
 #include "openpost/core/variables.hpp"
 
 namespace py = pybind11;
-using openpost::python::DeckHandle;
+using openpost::app::DeckSession;
 
 namespace {
 
@@ -60,7 +60,7 @@ py::list diagnostics_of(const openpost::Diagnostics& diagnostics) {
 }
 
 // The rows as a NumPy array that owns them (no copy).
-py::dict trajectory_dict(openpost::python::TrajectoryRows&& rows) {
+py::dict trajectory_dict(openpost::app::TrajectoryRows&& rows) {
   const std::size_t columns = rows.headers.size();
   auto values = std::make_unique<std::vector<double>>(std::move(rows.values));
   const std::size_t count = columns == 0 ? 0 : values->size() / columns;
@@ -77,40 +77,40 @@ py::dict trajectory_dict(openpost::python::TrajectoryRows&& rows) {
 
 PYBIND11_MODULE(_openpost, module) {
   module.doc() = "OpenPOST's compiled core (use the package openpost: docs/python.md)";
-  py::class_<DeckHandle>(module, "DeckHandle")
-      .def(py::init([](const py::bytes& text, std::string name) { return DeckHandle(std::string(text), std::move(name)); }),
+  py::class_<DeckSession>(module, "DeckHandle")
+      .def(py::init([](const py::bytes& text, std::string name) { return DeckSession(std::string(text), std::move(name)); }),
            py::arg("text"), py::arg("name"))
-      .def_property_readonly("text", [](const DeckHandle& h) { return py::bytes(h.text()); })
-      .def_property_readonly("name", &DeckHandle::name)
-      .def_property_readonly("overrides", &DeckHandle::overrides)
-      .def_property_readonly("ok", &DeckHandle::ok)
-      .def("diagnostics", [](const DeckHandle& h) { return diagnostics_of(h.diagnostics()); })
+      .def_property_readonly("text", [](const DeckSession& h) { return py::bytes(h.text()); })
+      .def_property_readonly("name", &DeckSession::name)
+      .def_property_readonly("overrides", &DeckSession::overrides)
+      .def_property_readonly("ok", &DeckSession::ok)
+      .def("diagnostics", [](const DeckSession& h) { return diagnostics_of(h.diagnostics()); })
       .def("set_overrides",
-           [](DeckHandle& h, std::vector<std::string> overrides) { return diagnostics_of(h.set_overrides(std::move(overrides))); })
+           [](DeckSession& h, std::vector<std::string> overrides) { return diagnostics_of(h.set_overrides(std::move(overrides))); })
       .def("get",
-           [](const DeckHandle& h, const std::string& name, double event) {
+           [](const DeckSession& h, const std::string& name, double event) {
              py::list out;
              for (const auto& element : h.get(name, event)) out.append(to_python(element));
              return out;
            })
-      .def("is_real", &DeckHandle::is_real)
+      .def("is_real", &DeckSession::is_real)
       .def("fly",
-           [](const DeckHandle& h) {
-             openpost::python::TrajectoryRows rows;
+           [](const DeckSession& h) {
+             openpost::app::TrajectoryRows rows;
              {
                py::gil_scoped_release free;
                rows = h.fly();
              }
              return trajectory_dict(std::move(rows));
            })
-      .def("run_into", &DeckHandle::run_into, py::arg("folder"), py::arg("search"), py::arg("threads"),
+      .def("run_into", &DeckSession::run_into, py::arg("folder"), py::arg("search"), py::arg("threads"),
            py::call_guard<py::gil_scoped_release>())
-      .def("monte_share", &DeckHandle::monte_share, py::arg("rank"), py::arg("ranks"), py::arg("threads"),
+      .def("monte_share", &DeckSession::monte_share, py::arg("rank"), py::arg("ranks"), py::arg("threads"),
            py::call_guard<py::gil_scoped_release>())
       .def(
           "monte_finish",
-          [](const DeckHandle& h, const std::vector<std::string>& lines, const std::optional<std::string>& folder) {
-            openpost::python::MonteTexts texts;
+          [](const DeckSession& h, const std::vector<std::string>& lines, const std::optional<std::string>& folder) {
+            openpost::app::MonteTexts texts;
             {
               py::gil_scoped_release free;
               texts = h.monte_finish(lines, folder);

@@ -4,6 +4,7 @@ configure_file(python_paths.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/openpos
 # The commands, as a library: the executable's main and the Python package (python/) call them.
 add_library(openpost_app STATIC
   commands.cpp
+  deck_session.cpp
   deck_summary.cpp
   peak_help.cpp
   interrupt.cpp
@@ -19,6 +20,8 @@ target_link_libraries(openpost_app PUBLIC openpost_core openpost_input openpost_
                       openpost_montecarlo openpost_output fmt::fmt PRIVATE openpost_warnings)
 openpost_lto_objects(openpost_app)
 set_target_properties(openpost_app PROPERTIES POSITION_INDEPENDENT_CODE ${OPENPOST_PYTHON})
+# Its users compile with OpenMP (through montecarlo): its tests need their own precompiled header.
+set_property(GLOBAL APPEND PROPERTY OPENPOST_OPENMP_DOMAINS app)
 # MPI (ranks.hpp): part of the normal build when Debian's OpenMPI is installed (scripts/install-deps).
 find_package(MPI COMPONENTS CXX)
 if(MPI_CXX_FOUND)

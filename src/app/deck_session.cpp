@@ -1,4 +1,4 @@
-#include "deck_handle.hpp"
+#include "deck_session.hpp"
 
 #include <fmt/format.h>
 
@@ -27,7 +27,7 @@
 #include "run_trajectory.hpp"
 #include "trajectory_outputs.hpp"
 
-namespace openpost::python {
+namespace openpost::app {
 namespace {
 
 // The rows of a flight, converted to the deck's units as trajectory.csv writes them.
@@ -55,11 +55,11 @@ std::string error_text(const Diagnostics& diagnostics) {
 
 }  // namespace
 
-DeckHandle::DeckHandle(std::string text, std::string name) : text_(std::move(text)), name_(std::move(name)) {
+DeckSession::DeckSession(std::string text, std::string name) : text_(std::move(text)), name_(std::move(name)) {
   (void)set_overrides({});
 }
 
-Diagnostics DeckHandle::set_overrides(std::vector<std::string> overrides) {
+Diagnostics DeckSession::set_overrides(std::vector<std::string> overrides) {
   Diagnostics read;
   std::optional<input::Deck> deck = input::read_deck_text(text_, name_, read, overrides);
   std::optional<sim::FlightSettings> flight;
@@ -74,11 +74,11 @@ Diagnostics DeckHandle::set_overrides(std::vector<std::string> overrides) {
   return accepted ? Diagnostics{} : read;
 }
 
-void DeckHandle::require_ok() const {
+void DeckSession::require_ok() const {
   if (!ok()) throw std::invalid_argument(fmt::format("{}: the deck has errors: {}", name_, error_text(diagnostics_)));
 }
 
-const input::InputSet* DeckHandle::group_of(const std::string& name, double event, input::InputId& id) const {
+const input::InputSet* DeckSession::group_of(const std::string& name, double event, input::InputId& id) const {
   require_ok();
   const std::string upper = [&] {
     std::string s = name;
@@ -105,7 +105,7 @@ const input::InputSet* DeckHandle::group_of(const std::string& name, double even
   throw std::invalid_argument(fmt::format("no input named '{}'{}", name, near ? fmt::format("; did you mean '{}'?", *near) : ""));
 }
 
-std::vector<std::optional<input::Scalar>> DeckHandle::get(const std::string& name, double event) const {
+std::vector<std::optional<input::Scalar>> DeckSession::get(const std::string& name, double event) const {
   input::InputId id{};
   const input::InputSet* set = group_of(name, event, id);
   const input::InputSpec& spec = input::input_spec(id);
@@ -121,13 +121,13 @@ std::vector<std::optional<input::Scalar>> DeckHandle::get(const std::string& nam
   return elements;
 }
 
-bool DeckHandle::is_real(const std::string& name) const {
+bool DeckSession::is_real(const std::string& name) const {
   input::InputId id{};
   (void)group_of(name, 1.0, id);
   return input::input_spec(id).type == input::ValueType::real;
 }
 
-TrajectoryRows DeckHandle::fly() const {
+TrajectoryRows DeckSession::fly() const {
   require_ok();
   std::optional<input::Deck> guess;
   std::optional<sim::FlightSettings> guess_flight;
@@ -140,27 +140,27 @@ TrajectoryRows DeckHandle::fly() const {
                                               sim::messages::first_error_text(problems)));
   }
   const input::Deck& deck = guess ? *guess : *deck_;
-  const std::vector<output::Column> columns = app::printed_columns(deck);
+  const std::vector<output::Column> columns = printed_columns(deck);
   TrajectoryRows rows;
   for (const output::Column& c : columns) rows.headers.push_back(output::column_name(c, deck.units));
   rows.headers.emplace_back("EVENT");
   RowCollector collector(columns, deck.units, rows.values);
   const sim::FlightResult result = sim::fly(guess_flight ? *guess_flight : *flight_, &collector, {});
-  rows.summary_json = output::summary_json(app::summary_of(deck, result, columns));
+  rows.summary_json = output::summary_json(summary_of(deck, result, columns));
   return rows;
 }
 
-int DeckHandle::run_into(const std::string& folder, bool search, std::size_t threads) const {
+int DeckSession::run_into(const std::string& folder, bool search, std::size_t threads) const {
   require_ok();
   output::OutputFolder out(folder);
   const std::stop_source never;
-  const int status = search ? app::run_search(*deck_, out, threads, never.get_token())
-                            : app::run_nominal(*deck_, *flight_, out, never.get_token());
+  const int status = search ? run_search(*deck_, out, threads, never.get_token())
+                            : run_nominal(*deck_, *flight_, out, never.get_token());
   out.publish();
   return status;
 }
 
-std::vector<std::string> DeckHandle::monte_share(std::size_t rank, std::size_t ranks, std::size_t threads) const {
+std::vector<std::string> DeckSession::monte_share(std::size_t rank, std::size_t ranks, std::size_t threads) const {
   require_ok();
   if (!deck_->monte) throw std::invalid_argument(fmt::format("{}: the deck has no $MONTE", name_));
   const input::MonteDefinition definition = input::monte_definition(*deck_);
@@ -174,11 +174,11 @@ std::vector<std::string> DeckHandle::monte_share(std::size_t rank, std::size_t r
   return lines;
 }
 
-MonteTexts DeckHandle::monte_finish(const std::vector<std::string>& lines, const std::optional<std::string>& folder) const {
+MonteTexts DeckSession::monte_finish(const std::vector<std::string>& lines, const std::optional<std::string>& folder) const {
   require_ok();
   if (!deck_->monte) throw std::invalid_argument(fmt::format("{}: the deck has no $MONTE", name_));
   const input::MonteDefinition definition = input::monte_definition(*deck_);
-  const app::MonteColumns columns = app::monte_columns(*deck_, definition);
+  const MonteColumns columns = monte_columns(*deck_, definition);
   std::map<std::size_t, output::SampleRow> by_sample;
   for (const std::string& line : lines) {
     std::string_view text = line;
@@ -191,7 +191,7 @@ MonteTexts DeckHandle::monte_finish(const std::vector<std::string>& lines, const
   for (auto& [sample, row] : by_sample) rows.push_back(std::move(row));
   MonteTexts texts{columns.header, {}, {}};
   for (const output::SampleRow& row : rows) texts.samples_csv += output::samples_csv_line(row);
-  const app::MonteReport report = app::monte_report(*deck_, definition, columns, rows,
+  const MonteReport report = monte_report(*deck_, definition, columns, rows,
                                                     flight_->phases.front().model.planet.equatorial_radius_m,
                                                     rows.size() == definition.sample_count());
   texts.statistics_json = report.statistics_json;
@@ -206,4 +206,4 @@ MonteTexts DeckHandle::monte_finish(const std::vector<std::string>& lines, const
   return texts;
 }
 
-}  // namespace openpost::python
+}  // namespace openpost::app

@@ -1,7 +1,9 @@
 #pragma once
-// A deck as the Python package holds it (python/openpost/deck.py): its text, the inputs changed
-// from Python (as `--set` overrides: input/overrides.hpp, so a bad value is a deck error located
-// in its own text), and the deck read with them, with its flight settings and every diagnostic.
+// A deck held in memory, as the Python package drives it (python/openpost/deck.py): its text, the
+// inputs changed by a program (as `--set` overrides: input/overrides.hpp, so a bad value is a
+// deck error located in its own text), and the deck read with them, with its flight settings and
+// every diagnostic; flown in memory, into an output folder as `openpost run`, or a Monte Carlo
+// run's share at a time.
 
 #include <cstddef>
 #include <optional>
@@ -13,7 +15,7 @@
 #include "openpost/output/samples_csv.hpp"
 #include "openpost/sim/flight_settings.hpp"
 
-namespace openpost::python {
+namespace openpost::app {
 
 // A flown trajectory in memory: trajectory.csv's headers and rows (deck units; EVENT NaN on
 // rows that are not events), and summary.json's text.
@@ -28,10 +30,10 @@ struct MonteTexts {
   std::string samples_csv, statistics_json, summary_json;
 };
 
-class DeckHandle {
+class DeckSession {
  public:
   // `name`: the deck's path (messages and summary.json's "deck").
-  DeckHandle(std::string text, std::string name);
+  DeckSession(std::string text, std::string name);
 
   [[nodiscard]] const std::string& text() const { return text_; }
   [[nodiscard]] const std::string& name() const { return name_; }
@@ -69,4 +71,4 @@ class DeckHandle {
   std::optional<sim::FlightSettings> flight_;
 };
 
-}  // namespace openpost::python
+}  // namespace openpost::app
