@@ -190,7 +190,7 @@ std::optional<Deck> build_deck(BoundDeck bound, UnitSystem units, const std::str
   // The environment of the first phase, and of every later phase whose group changes it.
   for (const Phase& phase : deck.phases) {
     const bool changes = &phase == &deck.phases.front() || sets_input_in(phase, {"planet", "atmosphere"});
-    if (changes && !out.has_errors()) (void)environment_settings(deck, phase, out);
+    if (changes && !out.has_errors() && environment_settings(deck, phase, out)) check_environment(deck, phase, out);
   }
   if (search) {
     check_search(*search, deck.phases, deck.tables, deck.units, out);

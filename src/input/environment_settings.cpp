@@ -55,6 +55,22 @@ class Builder {
     return c;
   }
 
+  // PLANET = 'SPHERE' is round with RE = RP = 6 371 007.18 m: RE (or RP) alone changes one
+  // semi-axis only (each input overrides its constant), which a user asking for a sphere of another
+  // radius did not mean. Said where the group sets it.
+  void warn_if_sphere_made_oblate() {
+    const planet::PlanetConstants c = planet();
+    if (phase_.inputs.text_or_default(input_id("PLANET")) != "SPHERE" || c.equatorial_radius_m == c.polar_radius_m) return;
+    const bool re = phase_.inputs.set_here(input_id("RE")), rp = phase_.inputs.set_here(input_id("RP"));
+    if (re == rp) return;  // both given (an ellipsoid on purpose), or the one carried from an earlier group
+    const InputId given = re ? input_id("RE") : input_id("RP");
+    report(out_,
+           make_diagnostic(msg::kSphereMadeOblate, re ? "RE" : "RP", quantity_text(c.equatorial_radius_m, Dimension::length, deck_.units),
+                           quantity_text(c.polar_radius_m, Dimension::length, deck_.units),
+                           1.0 - c.polar_radius_m / c.equatorial_radius_m),
+           loc_of(phase_, given), key(phase_, re ? "RE" : "RP"), "RE and RP both, equal, for a sphere of another radius");
+  }
+
   planet::GravitySettings gravity() {
     return *planet::gravity_settings_named(phase_.inputs.text_or_default(input_id("GRAV")));
   }
@@ -183,6 +199,10 @@ class Builder {
 };
 
 }  // namespace
+
+void check_environment(const Deck& deck, const Phase& phase, Diagnostics& out) {
+  Builder(deck, phase, out).warn_if_sphere_made_oblate();
+}
 
 std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const Phase& phase, Diagnostics& out) {
   const std::size_t errors = out.error_count();

@@ -86,6 +86,31 @@ TEST(EnvironmentSettings, OverridesReplacePresetValuesInDeckUnits) {
   EXPECT_FALSE(e.temperature_K.has_value());
 }
 
+// PLANET = 'SPHERE' is round with RE = RP = 6 371 007.1809 m (docs/planet.md): RE alone makes an
+// ellipsoid of flattening 1 - 6371007.1809 / 6378137 = 1.1177e-3, which the check says where RE is
+// given; RE and RP both, or neither, say nothing.
+TEST(EnvironmentSettings, ASphereGivenOneRadiusOnlyIsNoSphereAndSaysSo) {
+  const auto warnings_of = [](const std::string& radii) {
+    const std::string text = "$GENDAT PLANET = 'SPHERE', " + radii +
+                             " GRAV = 'POINT', ATMOS = 'NONE',\n"
+                             "  GDLAT = 0.0, LONG = 0.0, ALTITO = 0.0, VELR = 0.0, FESN = 2 $END\n"
+                             "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 1.0 $END\n";
+    Diagnostics d;  // the reader's validation forms each phase's environment
+    EXPECT_TRUE(read_deck_text(text, "sphere.deck", d).has_value());
+    return d;
+  };
+  const Diagnostics alone = warnings_of("RE = 6378137.0,");
+  ASSERT_EQ(alone.items().size(), 1u);
+  const Diagnostic& w = alone.items().front();
+  EXPECT_EQ(w.severity, Severity::warning);
+  EXPECT_EQ(w.id, "PLANET_SPHERE_NOT_ROUND");
+  EXPECT_EQ(w.loc.line, 1u);
+  EXPECT_EQ(w.loc.column, 28u);  // RE
+  EXPECT_NE(w.message.find("flattening 0.00112"), std::string::npos) << w.message;
+  EXPECT_TRUE(warnings_of("RE = 6378137.0, RP = 6378137.0,").empty());
+  EXPECT_TRUE(warnings_of("").empty());
+}
+
 TEST(EnvironmentSettings, WindsAndTabulatedAtmospherePerPhase) {
   const Deck deck = read_good("wind_and_table_atmosphere.deck");
   Diagnostics d;

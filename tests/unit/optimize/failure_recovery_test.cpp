@@ -40,7 +40,7 @@ input::Deck read(const std::string& text) {
 // From a 300 km circle (event 1), the impulse of event 2, the apogee (event 3: TRUAN = 180 deg).
 std::string transfer(const std::string& search) {
   return R"($GENDAT
-  PLANET = 'SPHERE', RE = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
+  PLANET = 'SPHERE', RE = 6378137.0, RP = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
   ALTP = 300000.0, ALTA = 300000.0, INC = 28.5, TRUAN = 0.0,
   WGTSG = 10000.0, INTEG = 'RK8', DT = 10.0, FESN = 4, ALTMAX = 36000000.0 $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2200.0, ISPDV = 300.0 $END
@@ -128,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(FailureRecovery, OptimizingTrialsAbort, testing::Values
 // trajectory reaches 340 s after event 3: after the events of the cost and of every constraint.
 std::string descent(const std::string& method) {
   return R"($GENDAT
-  PLANET = 'SPHERE', RE = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
+  PLANET = 'SPHERE', RE = 6378137.0, RP = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
   ALTP = 35786033.0, ALTA = 35786033.0, INC = 28.5, TRUAN = 0.0,
   WGTSG = 10000.0, INTEG = 'RK8', DT = 10.0, FESN = 4, ALTMIN = 250000.0 $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 1440.0, ISPDV = 300.0, DVINCP = 180.0 $END

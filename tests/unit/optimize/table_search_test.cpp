@@ -33,7 +33,7 @@ const double kThrust = kG0 * kIsp * kMass0 * (1.0 - std::exp(-kTarget / (kG0 * k
 // values and multiplier, `search` the independent variable and its inputs.
 std::string burn_deck(const std::string& table, const std::string& search) {
   return R"($GENDAT
-  UNITS = 'ENGLISH', PLANET = 'SPHERE', RE = 20925646.3, MU = 1.4076539E16, OMEGA = 0.0, GRAV = 'POINT',
+  UNITS = 'ENGLISH', PLANET = 'SPHERE', RE = 20925646.3, RP = 20925646.3, MU = 1.4076539E16, OMEGA = 0.0, GRAV = 'POINT',
   ATMOS = 'NONE', ALTP = 984251.97, ALTA = 984251.97, INC = 28.5, TRUAN = 0.0,
   WGTSG = 10000.0, WPROPI = 6000.0, TVACT = 'THRUST', ISPV = 300.0,
   INTEG = 'RK8', DT = 1.0, FESN = 2 $END

@@ -34,7 +34,7 @@ const double kDv2 = std::sqrt(kMu / kR2) * (1.0 - std::sqrt(2.0 * kR1 / (kR1 + k
 // The circular 300 km orbit at event 1, ending at event `final_event`.
 std::string orbit(int final_event) {
   return R"($GENDAT
-  PLANET = 'SPHERE', RE = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
+  PLANET = 'SPHERE', RE = 6378137.0, RP = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
   ALTP = 300000.0, ALTA = 300000.0, INC = 28.5, TRUAN = 0.0,
   WGTSG = 10000.0, INTEG = 'RK8', DT = 10.0, FESN = )" + std::to_string(final_event) + " $END\n";
 }

@@ -180,7 +180,7 @@ TEST(Impulse, HohmannTransferReachesTheOuterCircle) {
   // published dv are rounded to 0.5 mm/s, which moves the semimajor axis of the transfer by
   // da = (2 a^2 V / mu) dv ~ 15 m and the final orbit's by less: 30 m, e < 1e-6, TOF to 0.5 s.
   const FlightResult result = test::fly_text(R"($GENDAT
-  PLANET = 'SPHERE', RE = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
+  PLANET = 'SPHERE', RE = 6378137.0, RP = 6378137.0, MU = 3.986004418E14, OMEGA = 0.0, GRAV = 'POINT', ATMOS = 'NONE',
   ALTP = 300000.0, ALTA = 300000.0, INC = 28.5, TRUAN = 0.0,
   WGTSG = 10000.0, INTEG = 'RK8', DT = 10.0, FESN = 4 $END
 $GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 0.0, DELV = 2425.733, ISPDV = 300.0 $END

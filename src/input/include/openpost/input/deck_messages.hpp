@@ -87,6 +87,10 @@ inline constexpr MessageSpec kTargetConflict{"TARGET_STATE_CONFLICT", S::error,
                                              "the target vehicle's initial state is given twice: {} and {}"};
 inline constexpr MessageSpec kTargetIncomplete{"TARGET_STATE_INCOMPLETE", S::error,
                                                "the target vehicle's initial state needs {}"};
+// {0} the input set, {1} RE, {2} RP (deck units), {3} the flattening
+inline constexpr MessageSpec kSphereMadeOblate{
+    "PLANET_SPHERE_NOT_ROUND", S::warning,
+    "PLANET = 'SPHERE' with {0} given alone is no sphere: RE = {1}, RP = {2}, an ellipsoid of flattening {3:.3g}"};
 // ---- tables
 inline constexpr MessageSpec kTableUndefined{"TABLE_UNDEFINED", S::error, "no $TABLE is named '{}'"};
 inline constexpr MessageSpec kTableDuplicate{"TABLE_DUPLICATE", S::error, "a $TABLE named '{}' is already defined at line {}"};
@@ -192,7 +196,7 @@ inline constexpr auto kAll = std::to_array<MessageSpec>({
     kRepeatIncomplete, kRepeatOnlyForRepeating, kFesnMissing, kFesnNoSuchEvent, kFesnFirstEvent, kPositionMissing,
     kPositionConflict, kPositionIncomplete, kVelocityMissing, kVelocityConflict, kVelocityIncomplete,
     kRangeEventMissing, kEpochMalformed, kEpochWithSunAngles, kTargetConflict, kTargetIncomplete,
-    kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument,
+    kModelInputMissing, kWindFormConflict, kWindIncomplete, kTableArgument, kSphereMadeOblate,
     kTableUndefined, kTableDuplicate, kTableUnused, kTableRequired, kTableDimensionConflict, kAeroTablesMissing,
     kAeroReferenceAreaMissing, kTableElementsMissing, kJettisonTwice, kJettisonEventMissing, kJettisonEventInvalid,
     kImpulseGivenTwice, kImpulseIspMissing,

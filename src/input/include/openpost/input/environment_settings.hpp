@@ -27,6 +27,10 @@ struct EnvironmentSettings {
 // that causes it): a model's missing input, two forms of the wind, an atmosphere table whose
 // argument is not ALTITO, a planet the models cannot fly, a scale factor not > 0 (set by a search
 // or a dispersion: the deck reader checks the deck's own).
+// The check's warnings on a phase's environment inputs (deck validation calls it once per phase
+// whose group sets them, after environment_settings accepted them): PLANET_SPHERE_NOT_ROUND.
+void check_environment(const Deck& deck, const Phase& phase, Diagnostics& out);
+
 [[nodiscard]] std::optional<EnvironmentSettings> environment_settings(const Deck& deck, const Phase& phase,
                                                                       Diagnostics& out);
 
