@@ -1,0 +1,39 @@
+"""Which printed variable stands for latitude, longitude, altitude, speed..., and how to label it."""
+
+from __future__ import annotations
+
+import pandas as pd
+
+LATITUDE = ("GDLAT", "GCLAT")
+LONGITUDE = ("LONG",)
+ALTITUDE = ("ALTITO",)
+SPEED = ("VELR", "VELI", "VELA")
+
+
+class MissingVariables(LookupError):
+    """The run did not print the variables a figure or an export needs."""
+
+
+def present(frame: pd.DataFrame | None, names: tuple[str, ...] | list[str]) -> list[str]:
+    """The names among `names` that are columns of `frame` and hold at least one number, in that order."""
+    if frame is None:
+        return []
+    return [n for n in names if n in frame.columns and frame[n].notna().any()]
+
+
+def pick(frame: pd.DataFrame | None, names: tuple[str, ...], what: str) -> str:
+    """The first of `names` that `frame` holds; MissingVariables saying which to print otherwise."""
+    found = present(frame, names)
+    if not found:
+        raise MissingVariables(f"no {what}: add {' or '.join(repr(n) for n in names)} to the deck's PRNT list")
+    return found[0]
+
+
+def unit_of(frame: pd.DataFrame, name: str) -> str:
+    """The unit of column `name` ('' when dimensionless)."""
+    return frame.attrs.get("units", {}).get(name, "")
+
+
+def label(frame: pd.DataFrame, name: str) -> str:
+    """An axis label with its unit: 'ALTITO [ft]', 'MACH [-]'."""
+    return f"{name} [{unit_of(frame, name) or '-'}]"

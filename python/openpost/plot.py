@@ -1,0 +1,329 @@
+"""The standard figures of a run, drawn with matplotlib (Agg canvas, no pyplot state).
+
+Each figure function takes a Result or an output folder and returns a matplotlib Figure; it raises
+MissingVariables when the run printed none of the variables it shows. `write_all` writes every
+figure the run can give as PNG and SVG. Values stay in the deck's units; every axis says its unit.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from .columns import ALTITUDE, LATITUDE, LONGITUDE, SPEED, MissingVariables, label, pick, present, unit_of
+from .ellipse import CONTAINED_FRACTION, SIGMA_SCALE, error_ellipse
+from .result import Result, as_result, split_header
+
+Source = Result | Path | str
+EVENT_STYLE = {"color": "0.45", "linestyle": ":", "linewidth": 0.9}
+
+
+def new_figure(width: float = 7.0, height: float = 4.2) -> Figure:
+    """A figure with its own Agg canvas (so that it can be saved without pyplot)."""
+    figure = Figure(figsize=(width, height), layout="constrained")
+    FigureCanvasAgg(figure)
+    return figure
+
+
+def _trajectory(result: Result) -> pd.DataFrame:
+    if result.trajectory is None:
+        raise MissingVariables("no trajectory.csv (a Monte Carlo run writes samples instead)")
+    return result.trajectory
+
+
+def _event_rows(trajectory: pd.DataFrame) -> pd.DataFrame:
+    """The trajectory's rows at events (where the EVENT column holds the event number)."""
+    return trajectory[trajectory["EVENT"].notna()] if "EVENT" in trajectory.columns else trajectory.iloc[0:0]
+
+
+def _title(result: Result, what: str) -> str:
+    deck = Path(result.summary.get("deck", "")).stem
+    return f"{deck}: {what}" if deck else what
+
+
+def mark_events(ax: Axes, trajectory: pd.DataFrame) -> None:
+    """A dotted vertical line at each event's time, labelled with the event number at the top."""
+    for _, row in _event_rows(trajectory).iterrows():
+        ax.axvline(row["TIME"], **EVENT_STYLE)
+        ax.annotate(f"{row['EVENT']:g}", (row["TIME"], 1.0), xycoords=("data", "axes fraction"),
+                    xytext=(2, -2), textcoords="offset points", va="top", fontsize=7, color="0.35")
+
+
+def time_history(source: Source, names: tuple[str, ...], what: str) -> Figure:
+    """The variables `names` the run printed (those with the first one's unit) against TIME, events marked."""
+    result = as_result(source)
+    trajectory = _trajectory(result)
+    pick(trajectory, ("TIME",), "time")
+    first = pick(trajectory, names, what)
+    shown = [n for n in present(trajectory, names) if unit_of(trajectory, n) == unit_of(trajectory, first)]
+    figure = new_figure()
+    ax = figure.add_subplot()
+    for name in shown:
+        ax.plot(trajectory["TIME"], trajectory[name], label=name)
+    mark_events(ax, trajectory)
+    ax.set_xlabel(label(trajectory, "TIME"))
+    ax.set_ylabel(f"{', '.join(shown)} [{unit_of(trajectory, first) or '-'}]")
+    if len(shown) > 1:
+        ax.legend()
+    ax.grid(True, alpha=0.3)
+    ax.set_title(_title(result, what))
+    return figure
+
+
+def altitude(source: Source) -> Figure:
+    """Altitude against time."""
+    return time_history(source, ALTITUDE, "altitude")
+
+
+def speed(source: Source) -> Figure:
+    """Earth-relative, inertial and air speed (those printed) against time."""
+    return time_history(source, SPEED, "speed")
+
+
+def flight_path_angle(source: Source) -> Figure:
+    """Relative, inertial and air-relative flight-path angles against time."""
+    return time_history(source, ("GAMMAR", "GAMMAI", "GAMMAA"), "flight-path angle")
+
+
+def dynamic_pressure(source: Source) -> Figure:
+    """Dynamic pressure against time."""
+    return time_history(source, ("DYNP",), "dynamic pressure")
+
+
+def mach(source: Source) -> Figure:
+    """Mach number against time."""
+    return time_history(source, ("MACH",), "Mach number")
+
+
+def acceleration(source: Source) -> Figure:
+    """The sensed acceleration (magnitude ASM, body components AXB, AYB, AZB) against time."""
+    return time_history(source, ("ASM", "AXB", "AYB", "AZB"), "sensed acceleration")
+
+
+def heat_rate(source: Source) -> Figure:
+    """Heat rate against time."""
+    return time_history(source, ("HEATRT", "HTURB"), "heat rate")
+
+
+def altitude_speed(source: Source) -> Figure:
+    """Altitude against speed (the entry corridor view), events marked."""
+    result = as_result(source)
+    trajectory = _trajectory(result)
+    alt, vel = pick(trajectory, ALTITUDE, "altitude"), pick(trajectory, SPEED, "speed")
+    figure = new_figure()
+    ax = figure.add_subplot()
+    ax.plot(trajectory[vel], trajectory[alt])
+    events = _event_rows(trajectory)
+    ax.plot(events[vel], events[alt], "o", color="C3", markersize=4, label="events")
+    for _, row in events.iterrows():
+        ax.annotate(f"{row['EVENT']:g}", (row[vel], row[alt]), xytext=(3, 3), textcoords="offset points", fontsize=7)
+    ax.set_xlabel(label(trajectory, vel))
+    ax.set_ylabel(label(trajectory, alt))
+    ax.grid(True, alpha=0.3)
+    ax.set_title(_title(result, "altitude against speed"))
+    return figure
+
+
+def unwrapped_longitude(longitude: pd.Series) -> np.ndarray:
+    """Longitudes in degrees made continuous across +-180 (a track that goes round stays one line)."""
+    return np.degrees(np.unwrap(np.radians(longitude.to_numpy(dtype=float))))
+
+
+def ground_track(source: Source) -> Figure:
+    """The ground track on a longitude-latitude map, events marked and labelled."""
+    result = as_result(source)
+    trajectory = _trajectory(result)
+    lat, lon = pick(trajectory, LATITUDE, "latitude"), pick(trajectory, LONGITUDE, "longitude")
+    track = trajectory.dropna(subset=[lat, lon])
+    longitude = unwrapped_longitude(track[lon])
+    at_event = track["EVENT"].notna().to_numpy() if "EVENT" in track.columns else np.zeros(len(track), bool)
+    events = track[at_event]
+    figure = new_figure(7.0, 5.0)
+    ax = figure.add_subplot()
+    ax.plot(longitude, track[lat], label="track")
+    ax.plot(longitude[at_event], events[lat], "o", color="C3", markersize=5, label="events")
+    for x, y, event in zip(longitude[at_event], events[lat], events.get("EVENT", [])):
+        ax.annotate(f"event {event:g}", (x, y), xytext=(4, 4), textcoords="offset points", fontsize=8)
+    mean_lat = float(np.clip(track[lat].mean(), -80.0, 80.0))
+    ax.set_aspect(1.0 / math.cos(math.radians(mean_lat)), adjustable="datalim")  # locally true shape
+    ax.set_xlabel(label(trajectory, lon))
+    ax.set_ylabel(label(trajectory, lat))
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best")
+    ax.set_title(_title(result, "ground track"))
+    return figure
+
+
+def search_convergence(source: Source) -> Figure:
+    """A search's cost and constraint error (log scale) by iteration."""
+    result = as_result(source)
+    iterations = result.iterations
+    pick(iterations, ("COST",), "search iterations (iterations.csv)")
+    errors = iterations["CONSTRAINT_ERROR"] if "CONSTRAINT_ERROR" in iterations.columns else pd.Series(dtype=float)
+    with_errors = bool((errors > 0).any())
+    figure = new_figure(7.0, 5.6 if with_errors else 3.6)
+    axes = figure.subplots(2 if with_errors else 1, 1, sharex=True, squeeze=False)[:, 0]
+    axes[0].plot(iterations["ITERATION"], iterations["COST"], "o-", markersize=3)
+    axes[0].set_ylabel(label(iterations, "COST"))
+    if with_errors:
+        axes[1].semilogy(iterations["ITERATION"], errors.where(errors > 0), "o-", markersize=3, color="C1")
+        axes[1].set_ylabel(label(iterations, "CONSTRAINT_ERROR"))
+    axes[-1].set_xlabel(label(iterations, "ITERATION"))
+    for ax in axes:
+        ax.grid(True, which="both", alpha=0.3)
+    search = result.summary.get("search", {})
+    cost = search.get("cost", {}).get("variable", "")
+    axes[0].set_title(_title(result, f"{search.get('method', 'search')} convergence" + (f" (cost {cost})" if cost else "")))
+    return figure
+
+
+def _samples(result: Result) -> pd.DataFrame:
+    if result.samples is None:
+        raise MissingVariables("no samples.csv (not a Monte Carlo run)")
+    samples = result.samples
+    return samples[samples["STATUS"] == "done"] if "STATUS" in samples.columns else samples
+
+
+def monte_carlo_outputs(result: Result) -> list[str]:
+    """The sample columns that are the Monte Carlo outputs (NAME@EVENT), as statistics.json lists them."""
+    samples = _samples(result)
+    if result.statistics and "outputs" in result.statistics:
+        names = [split_header(h)[0] for h in result.statistics["outputs"]]
+    else:
+        names = [c for c in samples.columns if "@" in c]
+    return present(samples, names)
+
+
+def histograms(source: Source) -> Figure:
+    """A histogram of each Monte Carlo output over the samples done, with the mean and +-3 sigma."""
+    result = as_result(source)
+    samples = _samples(result)
+    outputs = monte_carlo_outputs(result)
+    if not outputs:
+        raise MissingVariables("no Monte Carlo outputs in samples.csv")
+    columns = min(3, len(outputs))
+    rows = math.ceil(len(outputs) / columns)
+    figure = new_figure(3.3 * columns, 2.7 * rows)
+    axes = figure.subplots(rows, columns, squeeze=False).ravel()
+    for ax, name in zip(axes, outputs):
+        values = samples[name].dropna()
+        ax.hist(values, bins="auto", color="C0", alpha=0.8)
+        mean, sigma = values.mean(), values.std(ddof=1)
+        ax.axvline(mean, color="k", linewidth=1.0)
+        for k in (-SIGMA_SCALE, SIGMA_SCALE):
+            ax.axvline(mean + k * sigma, color="C3", linestyle="--", linewidth=0.9)
+        ax.set_xlabel(label(samples, name))
+        ax.set_ylabel("samples")
+        ax.tick_params(axis="x", labelsize=7)
+    for ax in axes[len(outputs):]:
+        ax.set_visible(False)
+    figure.suptitle(_title(result, f"{len(samples)} samples: mean (black) and ±3σ (red)"))
+    return figure
+
+
+def _same_event_pair(samples: pd.DataFrame, xs: tuple[str, ...], ys: tuple[str, ...]) -> tuple[str, str] | None:
+    """The (x, y) columns NAME@EVENT recorded at the same, latest, event."""
+    pairs = []
+    for column in present(samples, list(samples.columns)):
+        name, _, event = column.partition("@")
+        if name in ys and f"{xs[0]}@{event}" in samples.columns:
+            pairs.append((float(event), f"{xs[0]}@{event}", column))
+    return max(pairs)[1:] if pairs else None
+
+
+def _footprint(result: Result, x: str, y: str, what: str, geographic: bool) -> Figure:
+    samples = _samples(result)
+    ellipse = error_ellipse(samples[x], samples[y])
+    figure = new_figure(6.4, 5.4)
+    ax = figure.add_subplot()
+    ax.plot(samples[x], samples[y], ".", markersize=3, alpha=0.6, label=f"{len(samples)} samples")
+    ax.plot(*ellipse.outline(), color="C3",
+            label=f"{SIGMA_SCALE:g}σ ellipse ({100 * CONTAINED_FRACTION:.1f} % of a 2-D Gaussian)")
+    ax.plot(*ellipse.center, "+", color="C3", markersize=10, label="mean")
+    if geographic:
+        ax.set_aspect(1.0 / math.cos(math.radians(ellipse.center[1])), adjustable="datalim")
+    else:
+        ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(label(samples, x))
+    ax.set_ylabel(label(samples, y))
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    ax.set_title(_title(result, what))
+    return figure
+
+
+def footprint(source: Source) -> Figure:
+    """The Monte Carlo impact points in longitude and latitude, with their 3-sigma ellipse."""
+    result = as_result(source)
+    pair = _same_event_pair(_samples(result), LONGITUDE, LATITUDE)
+    if pair is None:
+        raise MissingVariables("no footprint: add a latitude (GDLAT or GCLAT) and LONG at the same event to MCVR")
+    return _footprint(result, *pair, "impact footprint", geographic=True)
+
+
+def footprint_range(source: Source) -> Figure:
+    """The Monte Carlo impact points in downrange and crossrange, with their 3-sigma ellipse."""
+    result = as_result(source)
+    pair = _same_event_pair(_samples(result), ("DWNRNG",), ("CRSRNG",))
+    if pair is None:
+        raise MissingVariables("no range footprint: add DWNRNG and CRSRNG at the same event to MCVR")
+    return _footprint(result, *pair, "impact footprint, downrange and crossrange", geographic=False)
+
+
+FIGURES: dict[str, Callable[[Source], Figure]] = {
+    "altitude": altitude,
+    "speed": speed,
+    "flight_path_angle": flight_path_angle,
+    "dynamic_pressure": dynamic_pressure,
+    "mach": mach,
+    "acceleration": acceleration,
+    "heat_rate": heat_rate,
+    "altitude_speed": altitude_speed,
+    "ground_track": ground_track,
+    "search_convergence": search_convergence,
+    "histograms": histograms,
+    "footprint": footprint,
+    "footprint_range": footprint_range,
+}
+
+
+def figures(source: Source, names: list[str] | None = None) -> dict[str, Figure]:
+    """Each figure of FIGURES (or of `names`) that the run's printed variables allow."""
+    result = as_result(source)
+    drawn: dict[str, Figure] = {}
+    for name in names or list(FIGURES):
+        try:
+            drawn[name] = FIGURES[name](result)
+        except MissingVariables:
+            continue  # the run did not print what this figure shows
+    return drawn
+
+
+def write_all(source: Source, outdir: Path | str | None = None, names: list[str] | None = None,
+              formats: tuple[str, ...] = ("png", "svg"), dpi: int = 100) -> list[Path]:
+    """Write every figure the run allows as NAME.png and NAME.svg into `outdir` (default <OUTDIR>/plots)."""
+    result = as_result(source)
+    if outdir is None:
+        if result.outdir is None:
+            raise ValueError("write_all: give outdir (the Result has no output folder)")
+        outdir = result.outdir / "plots"
+    drawn = figures(result, names)
+    if not drawn:
+        where = result.outdir or "the result"
+        raise MissingVariables(f"{where}: nothing to plot (no trajectory, search iterations or Monte Carlo samples)")
+    folder = Path(outdir)
+    folder.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, figure in drawn.items():
+        for extension in formats:
+            path = folder / f"{name}.{extension}"
+            figure.savefig(path, dpi=dpi)
+            written.append(path)
+    return written
