@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import numpy as np
 import pandas as pd
 
 LATITUDE = ("GDLAT", "GCLAT")
@@ -37,3 +38,13 @@ def unit_of(frame: pd.DataFrame, name: str) -> str:
 def label(frame: pd.DataFrame, name: str) -> str:
     """An axis label with its unit: 'ALTITO [ft]', 'MACH [-]'."""
     return f"{name} [{unit_of(frame, name) or '-'}]"
+
+
+def event_rows(trajectory: pd.DataFrame) -> pd.DataFrame:
+    """The trajectory's rows at events (where the EVENT column holds the event number)."""
+    return trajectory[trajectory["EVENT"].notna()] if "EVENT" in trajectory.columns else trajectory.iloc[0:0]
+
+
+def unwrapped_longitude(longitude: pd.Series) -> np.ndarray:
+    """Longitudes in degrees made continuous across +-180 (a track that goes round stays one line)."""
+    return np.degrees(np.unwrap(np.radians(longitude.to_numpy(dtype=float))))

@@ -17,9 +17,11 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from .columns import ALTITUDE, LATITUDE, LONGITUDE, SPEED, MissingVariables, label, pick, present, unit_of
+from .columns import (ALTITUDE, LATITUDE, LONGITUDE, SPEED, MissingVariables, event_rows, label, pick, present, unit_of,
+                      unwrapped_longitude)
 from .ellipse import CONTAINED_FRACTION, SIGMA_SCALE, error_ellipse
-from .result import Result, as_result, split_header
+from .result import Result, as_result
+from .samples import done_samples, geographic_pair, output_names, range_pair
 
 Source = Result | Path | str
 EVENT_STYLE = {"color": "0.45", "linestyle": ":", "linewidth": 0.9}
@@ -38,11 +40,6 @@ def _trajectory(result: Result) -> pd.DataFrame:
     return result.trajectory
 
 
-def _event_rows(trajectory: pd.DataFrame) -> pd.DataFrame:
-    """The trajectory's rows at events (where the EVENT column holds the event number)."""
-    return trajectory[trajectory["EVENT"].notna()] if "EVENT" in trajectory.columns else trajectory.iloc[0:0]
-
-
 def _title(result: Result, what: str) -> str:
     deck = Path(result.summary.get("deck", "")).stem
     return f"{deck}: {what}" if deck else what
@@ -50,7 +47,7 @@ def _title(result: Result, what: str) -> str:
 
 def mark_events(ax: Axes, trajectory: pd.DataFrame) -> None:
     """A dotted vertical line at each event's time, labelled with the event number at the top."""
-    for _, row in _event_rows(trajectory).iterrows():
+    for _, row in event_rows(trajectory).iterrows():
         ax.axvline(row["TIME"], **EVENT_STYLE)
         ax.annotate(f"{row['EVENT']:g}", (row["TIME"], 1.0), xycoords=("data", "axes fraction"),
                     xytext=(2, -2), textcoords="offset points", va="top", fontsize=7, color="0.35")
@@ -120,7 +117,7 @@ def altitude_speed(source: Source) -> Figure:
     figure = new_figure()
     ax = figure.add_subplot()
     ax.plot(trajectory[vel], trajectory[alt])
-    events = _event_rows(trajectory)
+    events = event_rows(trajectory)
     ax.plot(events[vel], events[alt], "o", color="C3", markersize=4, label="events")
     for _, row in events.iterrows():
         ax.annotate(f"{row['EVENT']:g}", (row[vel], row[alt]), xytext=(3, 3), textcoords="offset points", fontsize=7)
@@ -129,11 +126,6 @@ def altitude_speed(source: Source) -> Figure:
     ax.grid(True, alpha=0.3)
     ax.set_title(_title(result, "altitude against speed"))
     return figure
-
-
-def unwrapped_longitude(longitude: pd.Series) -> np.ndarray:
-    """Longitudes in degrees made continuous across +-180 (a track that goes round stays one line)."""
-    return np.degrees(np.unwrap(np.radians(longitude.to_numpy(dtype=float))))
 
 
 def ground_track(source: Source) -> Figure:
@@ -184,28 +176,11 @@ def search_convergence(source: Source) -> Figure:
     return figure
 
 
-def _samples(result: Result) -> pd.DataFrame:
-    if result.samples is None:
-        raise MissingVariables("no samples.csv (not a Monte Carlo run)")
-    samples = result.samples
-    return samples[samples["STATUS"] == "done"] if "STATUS" in samples.columns else samples
-
-
-def monte_carlo_outputs(result: Result) -> list[str]:
-    """The sample columns that are the Monte Carlo outputs (NAME@EVENT), as statistics.json lists them."""
-    samples = _samples(result)
-    if result.statistics and "outputs" in result.statistics:
-        names = [split_header(h)[0] for h in result.statistics["outputs"]]
-    else:
-        names = [c for c in samples.columns if "@" in c]
-    return present(samples, names)
-
-
 def histograms(source: Source) -> Figure:
     """A histogram of each Monte Carlo output over the samples done, with the mean and +-3 sigma."""
     result = as_result(source)
-    samples = _samples(result)
-    outputs = monte_carlo_outputs(result)
+    samples = done_samples(result)
+    outputs = output_names(result)
     if not outputs:
         raise MissingVariables("no Monte Carlo outputs in samples.csv")
     columns = min(3, len(outputs))
@@ -228,18 +203,8 @@ def histograms(source: Source) -> Figure:
     return figure
 
 
-def _same_event_pair(samples: pd.DataFrame, xs: tuple[str, ...], ys: tuple[str, ...]) -> tuple[str, str] | None:
-    """The (x, y) columns NAME@EVENT recorded at the same, latest, event."""
-    pairs = []
-    for column in present(samples, list(samples.columns)):
-        name, _, event = column.partition("@")
-        if name in ys and f"{xs[0]}@{event}" in samples.columns:
-            pairs.append((float(event), f"{xs[0]}@{event}", column))
-    return max(pairs)[1:] if pairs else None
-
-
 def _footprint(result: Result, x: str, y: str, what: str, geographic: bool) -> Figure:
-    samples = _samples(result)
+    samples = done_samples(result)
     ellipse = error_ellipse(samples[x], samples[y])
     figure = new_figure(6.4, 5.4)
     ax = figure.add_subplot()
@@ -262,7 +227,7 @@ def _footprint(result: Result, x: str, y: str, what: str, geographic: bool) -> F
 def footprint(source: Source) -> Figure:
     """The Monte Carlo impact points in longitude and latitude, with their 3-sigma ellipse."""
     result = as_result(source)
-    pair = _same_event_pair(_samples(result), LONGITUDE, LATITUDE)
+    pair = geographic_pair(done_samples(result))
     if pair is None:
         raise MissingVariables("no footprint: add a latitude (GDLAT or GCLAT) and LONG at the same event to MCVR")
     return _footprint(result, *pair, "impact footprint", geographic=True)
@@ -271,7 +236,7 @@ def footprint(source: Source) -> Figure:
 def footprint_range(source: Source) -> Figure:
     """The Monte Carlo impact points in downrange and crossrange, with their 3-sigma ellipse."""
     result = as_result(source)
-    pair = _same_event_pair(_samples(result), ("DWNRNG",), ("CRSRNG",))
+    pair = range_pair(done_samples(result))
     if pair is None:
         raise MissingVariables("no range footprint: add DWNRNG and CRSRNG at the same event to MCVR")
     return _footprint(result, *pair, "impact footprint, downrange and crossrange", geographic=False)
