@@ -49,7 +49,7 @@ def frame_from_columns(headers: list[str], data: np.ndarray, unit_system: str | 
 
 def read_table(path: Path, unit_system: str | None = None) -> pd.DataFrame:
     """A CSV file of `openpost run` with the unit stripped from each column name (into attrs)."""
-    frame = pd.read_csv(path)
+    frame = pd.read_csv(path, float_precision="round_trip")  # the default parser can be 1 ulp off
     names, units = zip(*(split_header(h) for h in frame.columns))
     frame.columns = list(names)
     return _with_units(frame, dict(zip(names, units)), unit_system)
