@@ -1,7 +1,7 @@
 """One self-contained HTML page of a run: summary, events, interactive plotly plots, search, Monte Carlo.
 
 The page embeds plotly.js once (in the head) and needs no server: open it from file://. Every text
-that comes from the output files is HTML-escaped; the figures' JSON is made safe inside <script>.
+that comes from the output files is HTML-escaped; the figures' JSON has no '<', '>' or '&' (\\u escapes).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ th { background: #f2f2f2; } td.text, th.text { text-align: left; }
 .plot { height: 360px; }
 .scroll { overflow-x: auto; }
 """
+SCRIPT_SAFE = str.maketrans({"<": "\\u003c", ">": "\\u003e", "&": "\\u0026"})  # JSON inside <script>: no tags
 FIGURE_LAYOUT = {"template": "plotly_white", "margin": {"l": 60, "r": 20, "t": 40, "b": 50}}
 
 
@@ -72,7 +73,7 @@ class Page:
             self.plot_count += 1
             div_id = f"plot-{self.plot_count}"
             figure.update_layout(**FIGURE_LAYOUT)
-            spec = plotly.io.to_json(figure).replace("</", "<\\/")  # no '</script>' inside the script
+            spec = plotly.io.to_json(figure).translate(SCRIPT_SAFE)
             divs.append(f'<div id="{div_id}" class="plot"></div>'
                         f'<script>(function(f){{Plotly.newPlot("{div_id}", f.data, f.layout, {{responsive: true}});}})({spec});</script>')
         self.parts.append(f'<div class="plots">{"".join(divs)}</div>')
