@@ -48,3 +48,15 @@ def event_rows(trajectory: pd.DataFrame) -> pd.DataFrame:
 def unwrapped_longitude(longitude: pd.Series) -> np.ndarray:
     """Longitudes in degrees made continuous across +-180 (a track that goes round stays one line)."""
     return np.degrees(np.unwrap(np.radians(longitude.to_numpy(dtype=float))))
+
+
+def cost_column(iterations: pd.DataFrame, summary: dict) -> str:
+    """The column of iterations.csv to show as the cost: the cost variable in deck units (`GCLAT@9`)
+    when the search has one, else COST (the weighted, scaled P the method minimizes)."""
+    variable = summary.get("search", {}).get("cost", {}).get("variable")
+    if variable:
+        name = variable.partition("[")[0]
+        for column in iterations.columns:
+            if column.partition("@")[0] == name:
+                return column
+    return "COST"

@@ -17,8 +17,8 @@ from matplotlib.axes import Axes
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from .columns import (ALTITUDE, LATITUDE, LONGITUDE, SPEED, MissingVariables, event_rows, label, pick, present, unit_of,
-                      unwrapped_longitude)
+from .columns import (ALTITUDE, LATITUDE, LONGITUDE, SPEED, MissingVariables, cost_column, event_rows, label, pick, present,
+                      unit_of, unwrapped_longitude)
 from .ellipse import CONTAINED_FRACTION, SIGMA_SCALE, error_ellipse
 from .result import Result, as_result
 from .samples import done_samples, geographic_pair, output_names, range_pair
@@ -154,25 +154,25 @@ def ground_track(source: Source) -> Figure:
 
 
 def search_convergence(source: Source) -> Figure:
-    """A search's cost and constraint error (log scale) by iteration."""
+    """A search's cost (its variable in deck units, else the weighted COST) and constraint error (log scale)."""
     result = as_result(source)
     iterations = result.iterations
-    pick(iterations, ("COST",), "search iterations (iterations.csv)")
+    if iterations is None or "COST" not in iterations.columns:
+        raise MissingVariables("no iterations.csv (not a search)")
     errors = iterations["CONSTRAINT_ERROR"] if "CONSTRAINT_ERROR" in iterations.columns else pd.Series(dtype=float)
     with_errors = bool((errors > 0).any())
     figure = new_figure(7.0, 5.6 if with_errors else 3.6)
     axes = figure.subplots(2 if with_errors else 1, 1, sharex=True, squeeze=False)[:, 0]
-    axes[0].plot(iterations["ITERATION"], iterations["COST"], "o-", markersize=3)
-    axes[0].set_ylabel(label(iterations, "COST"))
+    cost = cost_column(iterations, result.summary)
+    axes[0].plot(iterations["ITERATION"], iterations[cost], "o-", markersize=3)
+    axes[0].set_ylabel(label(iterations, cost))
     if with_errors:
         axes[1].semilogy(iterations["ITERATION"], errors.where(errors > 0), "o-", markersize=3, color="C1")
         axes[1].set_ylabel(label(iterations, "CONSTRAINT_ERROR"))
     axes[-1].set_xlabel(label(iterations, "ITERATION"))
     for ax in axes:
         ax.grid(True, which="both", alpha=0.3)
-    search = result.summary.get("search", {})
-    cost = search.get("cost", {}).get("variable", "")
-    axes[0].set_title(_title(result, f"{search.get('method', 'search')} convergence" + (f" (cost {cost})" if cost else "")))
+    axes[0].set_title(_title(result, f"{result.summary.get('search', {}).get('method', 'search')} convergence"))
     return figure
 
 

@@ -17,7 +17,7 @@ import plotly.graph_objects as go
 import plotly.io
 import plotly.offline
 
-from .columns import LATITUDE, LONGITUDE, event_rows, label, present, unwrapped_longitude
+from .columns import LATITUDE, LONGITUDE, cost_column, event_rows, label, present, unwrapped_longitude
 from .ellipse import CONTAINED_FRACTION, SIGMA_SCALE, error_ellipse
 from .result import Result, as_result
 from .samples import done_samples, geographic_pair, output_names, range_pair
@@ -166,13 +166,14 @@ def add_search(page: Page, result: Result) -> None:
     if iterations is None or "ITERATION" not in iterations.columns:
         return
     figures = []
-    for name, log in (("COST", False), ("CONSTRAINT_ERROR", True)):
+    cost = cost_column(iterations, result.summary)
+    for name, log in dict.fromkeys([(cost, False), ("COST", False), ("CONSTRAINT_ERROR", True)]):
         values = iterations[name] if name in iterations.columns else pd.Series(dtype=float)
         if log:
             values = values.where(values > 0)
         if values.notna().any():
             figure = go.Figure(go.Scatter(x=iterations["ITERATION"], y=values, mode="lines+markers", name=name))
-            figure.update_layout(title=name.lower().replace("_", " "), xaxis_title=label(iterations, "ITERATION"),
+            figure.update_layout(title=name, xaxis_title=label(iterations, "ITERATION"),
                                  yaxis_title=label(iterations, name), yaxis_type="log" if log else "linear",
                                  showlegend=False)
             figures.append(figure)

@@ -82,8 +82,9 @@ def test_ground_track_needs_latitude(ascent_dir: Path) -> None:
 def test_search_convergence(search_dir: Path) -> None:
     result = load(search_dir)
     cost_ax, error_ax = plot.search_convergence(result).axes
-    (cost,) = cost_ax.get_lines()
-    assert np.array_equal(cost.get_ydata(), result.iterations["COST"].to_numpy())
+    (cost,) = cost_ax.get_lines()  # the cost variable, GCLAT at event 9, in deg
+    assert np.array_equal(cost.get_ydata(), result.iterations["GCLAT@9"].to_numpy())
+    assert cost_ax.get_ylabel() == "GCLAT@9 [deg]"
     assert error_ax.get_yscale() == "log" and cost_ax.get_yscale() == "linear"
     assert len(error_ax.get_lines()[0].get_xdata()) == len(result.iterations) == 141
     assert error_ax.get_xlabel() == "ITERATION [-]"

@@ -35,7 +35,8 @@ def test_trajectory_report(entry_dir: Path) -> None:
 def test_search_report(search_dir: Path, tmp_path: Path) -> None:
     page = write_report(search_dir, tmp_path / "search.html").read_text()
     assert "<h2>Search</h2>" in page and '<td class="text">SLSQP</td>' in page
-    assert len(plot_divs(page)) == 14 + 1 + 2  # variables, ground track, cost and constraint error
+    assert len(plot_divs(page)) == 14 + 1 + 3  # variables, ground track, GCLAT@9, COST and constraint error
+    assert '"title":{"text":"GCLAT@9 [deg]"}' in page
     assert '"type":"log"' in page
 
 

@@ -27,7 +27,7 @@ from openpost.report import write_report
 VOID_ELEMENTS = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source", "track", "wbr"}
 # plot divs and the traces drawn in them: a line per variable; the ground track and a footprint
 # have 2 traces (the points and the track or ellipse)
-EXPECTED = {"trajectory": (15, 16), "search": (17, 18), "monte_carlo": (7, 9)}
+EXPECTED = {"trajectory": (15, 16), "search": (18, 19), "monte_carlo": (7, 9)}
 
 
 @dataclass
