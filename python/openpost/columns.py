@@ -22,12 +22,19 @@ def present(frame: pd.DataFrame | None, names: tuple[str, ...] | list[str]) -> l
     return [n for n in names if n in frame.columns and frame[n].notna().any()]
 
 
+def require(frame: pd.DataFrame | None, wanted: dict[str, tuple[str, ...]]) -> dict[str, str]:
+    """For each role ('latitude': ('GDLAT', 'GCLAT'), ...) the first of its names that `frame` holds;
+    MissingVariables naming every role not printed and what to add to PRNT otherwise."""
+    found = {role: present(frame, names) for role, names in wanted.items()}
+    absent = [f"{role} ({' or '.join(wanted[role])})" for role, names in found.items() if not names]
+    if absent:
+        raise MissingVariables(f"no {', no '.join(absent)}: add {'it' if len(absent) == 1 else 'them'} to the deck's PRNT list")
+    return {role: names[0] for role, names in found.items()}
+
+
 def pick(frame: pd.DataFrame | None, names: tuple[str, ...], what: str) -> str:
     """The first of `names` that `frame` holds; MissingVariables saying which to print otherwise."""
-    found = present(frame, names)
-    if not found:
-        raise MissingVariables(f"no {what}: add {' or '.join(repr(n) for n in names)} to the deck's PRNT list")
-    return found[0]
+    return require(frame, {what: names})[what]
 
 
 def unit_of(frame: pd.DataFrame, name: str) -> str:

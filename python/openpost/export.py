@@ -1,9 +1,10 @@
 """The trajectory for Google Earth (KML 2.2) and Cesium (CZML), altitudes converted to metres.
 
 Both need a latitude (GDLAT, else GCLAT), LONG and ALTITO in trajectory.csv. The viewers take
-geodetic latitude: a geocentric GCLAT is written as it is (off by up to 0.19 deg at mid-latitudes). The altitude is the
-geodetic height ALTITO, written as KML's `absolute` altitude and CZML's height: both viewers take it
-above their own reference (mean sea level in Google Earth, the WGS-84 ellipsoid in Cesium).
+geodetic latitude: a geocentric GCLAT is written as it is (off by up to 0.19 deg at mid-latitudes).
+The altitude is the geodetic height ALTITO, written as KML's `absolute` altitude and CZML's height:
+each viewer takes it above its own reference (mean sea level in Google Earth, the WGS-84 ellipsoid
+in Cesium).
 """
 
 from __future__ import annotations
@@ -18,7 +19,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .columns import ALTITUDE, LATITUDE, LONGITUDE, MissingVariables, pick, unit_of
+from .columns import ALTITUDE, LATITUDE, LONGITUDE, MissingVariables, require, unit_of
 from .result import Result, as_result
 from .units import to_metres, to_seconds
 
@@ -42,22 +43,18 @@ def track(result: Result) -> Track:
     trajectory = result.trajectory
     if trajectory is None:
         raise MissingVariables("no trajectory.csv to export (a Monte Carlo run writes none)")
-    names = {
-        "time": pick(trajectory, ("TIME",), "time"),
-        "lat": pick(trajectory, LATITUDE, "latitude"),
-        "lon": pick(trajectory, LONGITUDE, "longitude"),
-        "alt": pick(trajectory, ALTITUDE, "altitude"),
-    }
-    for name in ("lat", "lon"):
+    names = require(trajectory, {"time": ("TIME",), "latitude": LATITUDE, "longitude": LONGITUDE,
+                                  "altitude": ALTITUDE})
+    for name in ("latitude", "longitude"):
         if unit_of(trajectory, names[name]) != "deg":
             raise ValueError(f"{names[name]} is in '{unit_of(trajectory, names[name])}', not deg")
     rows = trajectory.dropna(subset=list(names.values()))
     events = rows["EVENT"] if "EVENT" in rows.columns else pd.Series(np.nan, index=rows.index)
     return Track(
         time_s=to_seconds(rows[names["time"]].to_numpy(dtype=float), unit_of(trajectory, names["time"])),
-        longitude_deg=rows[names["lon"]].to_numpy(dtype=float),
-        latitude_deg=rows[names["lat"]].to_numpy(dtype=float),
-        height_m=to_metres(rows[names["alt"]].to_numpy(dtype=float), unit_of(trajectory, names["alt"])),
+        longitude_deg=rows[names["longitude"]].to_numpy(dtype=float),
+        latitude_deg=rows[names["latitude"]].to_numpy(dtype=float),
+        height_m=to_metres(rows[names["altitude"]].to_numpy(dtype=float), unit_of(trajectory, names["altitude"])),
         event=events.to_numpy(dtype=float),
     )
 
@@ -74,7 +71,8 @@ def _event_values(result: Result, event: float) -> dict[str, str]:
         return {}
     row = rows.iloc[0]
     units = events.attrs.get("units", {})
-    return {f"{n} [{units.get(n) or '-'}]": f"{row[n]:.10g}" for n in events.columns if n not in ("EVENT", "TIME") and pd.notna(row[n])}
+    return {f"{n} [{units.get(n) or '-'}]": f"{row[n]:.10g}"
+            for n in events.columns if n not in ("EVENT", "TIME") and pd.notna(row[n])}
 
 
 def _default_path(result: Result, path: Path | str | None, suffix: str) -> Path:

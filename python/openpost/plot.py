@@ -18,7 +18,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from .columns import (ALTITUDE, LATITUDE, LONGITUDE, SPEED, MissingVariables, cost_column, event_rows, label, pick, present,
-                      unit_of, unwrapped_longitude)
+                      require, unit_of, unwrapped_longitude)
 from .ellipse import CONTAINED_FRACTION, SIGMA_SCALE, error_ellipse
 from .result import Result, as_result
 from .samples import done_samples, geographic_pair, output_names, range_pair
@@ -113,7 +113,7 @@ def altitude_speed(source: Source) -> Figure:
     """Altitude against speed (the entry corridor view), events marked."""
     result = as_result(source)
     trajectory = _trajectory(result)
-    alt, vel = pick(trajectory, ALTITUDE, "altitude"), pick(trajectory, SPEED, "speed")
+    alt, vel = require(trajectory, {"altitude": ALTITUDE, "speed": SPEED}).values()
     figure = new_figure()
     ax = figure.add_subplot()
     ax.plot(trajectory[vel], trajectory[alt])
@@ -132,7 +132,7 @@ def ground_track(source: Source) -> Figure:
     """The ground track on a longitude-latitude map, events marked and labelled."""
     result = as_result(source)
     trajectory = _trajectory(result)
-    lat, lon = pick(trajectory, LATITUDE, "latitude"), pick(trajectory, LONGITUDE, "longitude")
+    lat, lon = require(trajectory, {"latitude": LATITUDE, "longitude": LONGITUDE}).values()
     track = trajectory.dropna(subset=[lat, lon])
     longitude = unwrapped_longitude(track[lon])
     at_event = track["EVENT"].notna().to_numpy() if "EVENT" in track.columns else np.zeros(len(track), bool)

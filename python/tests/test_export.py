@@ -81,8 +81,12 @@ def test_czml(entry_dir: Path, tmp_path: Path) -> None:
 def test_a_trajectory_without_latitude_names_what_to_print() -> None:
     trajectory = frame_from_columns(["TIME[s]", "ALTITO[ft]", "LONG[deg]"], np.zeros((2, 3)), "ENGLISH")
     result = Result.from_parts({"status": "done", "units": "ENGLISH"}, trajectory=trajectory)
-    with pytest.raises(MissingVariables, match="add 'GDLAT' or 'GCLAT' to the deck's PRNT list"):
+    with pytest.raises(MissingVariables, match=r"^no latitude \(GDLAT or GCLAT\): add it to the deck's PRNT list$"):
         write_kml(result, "unused.kml")
+    trajectory = frame_from_columns(["TIME[s]", "MACH"], np.zeros((2, 2)), "ENGLISH")
+    result = Result.from_parts({"status": "done", "units": "ENGLISH"}, trajectory=trajectory)
+    with pytest.raises(MissingVariables, match=r"no latitude \(GDLAT or GCLAT\), no longitude \(LONG\), no altitude \(ALTITO\): add them"):
+        write_czml(result, "unused.czml")
 
 
 def test_a_monte_carlo_has_no_trajectory(monte_dir: Path) -> None:

@@ -51,7 +51,7 @@ def test_time_histories(entry_dir: Path, function, label: str) -> None:
 
 
 def test_acceleration_not_printed(entry_dir: Path) -> None:
-    with pytest.raises(MissingVariables, match="'ASM'"):
+    with pytest.raises(MissingVariables, match=r"no sensed acceleration \(ASM or AXB or AYB or AZB\): add it to the deck's PRNT list"):
         plot.acceleration(entry_dir)
 
 
