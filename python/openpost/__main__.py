@@ -16,6 +16,7 @@ from .result import NotAnOutputFolder, load
 
 EXIT_USAGE = 1
 EXIT_BAD_FOLDER = 2
+FOLDER_HELP = "an output folder of `openpost run`"
 
 
 class Parser(argparse.ArgumentParser):
@@ -31,13 +32,13 @@ def parser() -> Parser:
     main = Parser(prog="openpost", description="Figures, report page and ground-track files of an `openpost run` output folder.")
     commands = main.add_subparsers(dest="command", required=True, parser_class=Parser)
     plot = commands.add_parser("plot", help="the standard figures as PNG and SVG (default OUTDIR/plots/)")
-    plot.add_argument("outdir", type=Path, metavar="OUTDIR")
+    plot.add_argument("outdir", type=Path, metavar="OUTDIR", help=FOLDER_HELP)
     plot.add_argument("-o", "--output", type=Path, metavar="DIR", help="the folder to write the figures into")
     report = commands.add_parser("report", help="one self-contained HTML page (default OUTDIR/report.html)")
-    report.add_argument("outdir", type=Path, metavar="OUTDIR")
+    report.add_argument("outdir", type=Path, metavar="OUTDIR", help=FOLDER_HELP)
     report.add_argument("-o", "--output", type=Path, metavar="FILE", help="the HTML file to write")
     export = commands.add_parser("export", help="the trajectory as KML or CZML (default OUTDIR/trajectory.kml|.czml)")
-    export.add_argument("outdir", type=Path, metavar="OUTDIR")
+    export.add_argument("outdir", type=Path, metavar="OUTDIR", help=FOLDER_HELP)
     form = export.add_mutually_exclusive_group(required=True)
     form.add_argument("--kml", action="store_true", help="KML 2.2 (Google Earth)")
     form.add_argument("--czml", action="store_true", help="CZML (Cesium)")
