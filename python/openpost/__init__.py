@@ -16,6 +16,7 @@ __all__ = ["Deck", "DeckError", "Diagnostic", "Result", "load_result", "variable
 
 
 def __getattr__(name: str):
+    """The public names, imported on first use."""
     if name in ("Deck", "DeckError", "Diagnostic", "variables", "inputs"):
         from . import deck
 

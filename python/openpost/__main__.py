@@ -23,6 +23,7 @@ class Parser(argparse.ArgumentParser):
     """An argument parser whose usage errors exit with status 1."""
 
     def error(self, message: str) -> None:
+        """Print the usage and the error; exit with status 1."""
         self.print_usage(sys.stderr)
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
 

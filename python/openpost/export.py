@@ -60,6 +60,7 @@ def track(result: Result) -> Track:
 
 
 def _deck_name(result: Result) -> str:
+    """The deck's file name without .deck (the documents' name)."""
     return Path(result.summary.get("deck", "trajectory")).stem
 
 
@@ -76,6 +77,7 @@ def _event_values(result: Result, event: float) -> dict[str, str]:
 
 
 def _default_path(result: Result, path: Path | str | None, suffix: str) -> Path:
+    """`path`, else <OUTDIR>/trajectory<suffix>."""
     if path is not None:
         return Path(path)
     if result.outdir is None:
@@ -89,6 +91,7 @@ def kml_document(result: Result) -> ET.ElementTree:
     ET.register_namespace("", KML_NAMESPACE)
 
     def element(parent: ET.Element, tag: str, text: str | None = None) -> ET.Element:
+        """A KML element `tag` under `parent`, with `text`."""
         child = ET.SubElement(parent, f"{{{KML_NAMESPACE}}}{tag}")
         if text is not None:
             child.text = text

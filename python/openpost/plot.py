@@ -35,12 +35,14 @@ def new_figure(width: float = 7.0, height: float = 4.2) -> Figure:
 
 
 def _trajectory(result: Result) -> pd.DataFrame:
+    """The trajectory table; MissingVariables when the run wrote none."""
     if result.trajectory is None:
         raise MissingVariables("no trajectory.csv (a Monte Carlo run writes samples instead)")
     return result.trajectory
 
 
 def _title(result: Result, what: str) -> str:
+    """"<deck>: <what>", the figure's title."""
     deck = Path(result.summary.get("deck", "")).stem
     return f"{deck}: {what}" if deck else what
 
@@ -204,6 +206,7 @@ def histograms(source: Source) -> Figure:
 
 
 def _footprint(result: Result, x: str, y: str, what: str, geographic: bool) -> Figure:
+    """The samples' points (x, y) with their 3-sigma ellipse and mean."""
     samples = done_samples(result)
     ellipse = error_ellipse(samples[x], samples[y])
     figure = new_figure(6.4, 5.4)

@@ -39,19 +39,23 @@ class Page:
     """The HTML of the report, section by section; each plot is a div drawn by its own script."""
 
     def __init__(self) -> None:
+        """An empty page."""
         self.parts: list[str] = []
         self.plot_count = 0
 
     def heading(self, text: str) -> None:
+        """A section heading."""
         self.parts.append(f"<h2>{html.escape(text)}</h2>")
 
     def paragraph(self, text: str) -> None:
+        """A paragraph of text."""
         self.parts.append(f"<p>{html.escape(text)}</p>")
 
     def table(self, header: list[str], rows: list[list[object]]) -> None:
         """A table; numbers to 8 significant digits, texts escaped and left-aligned."""
 
         def cell(tag: str, value: object) -> str:
+            """A table cell: a number right-aligned, a text escaped."""
             if isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, bool):
                 return f"<{tag}>{'' if pd.isna(value) else format(value, '.8g')}</{tag}>"
             return f'<{tag} class="text">{html.escape(str(value))}</{tag}>'
@@ -79,6 +83,7 @@ class Page:
         self.parts.append(f'<div class="plots">{"".join(divs)}</div>')
 
     def document(self, title: str) -> str:
+        """The whole HTML document, plotly.js in its head."""
         return (f'<!DOCTYPE html>\n<html lang="en"><head><meta charset="utf-8"><title>{html.escape(title)}</title>'
                 f"<style>{STYLE}</style><script>{plotly.offline.get_plotlyjs()}</script></head>"
                 f"<body><h1>{html.escape(title)}</h1>{''.join(self.parts)}</body></html>\n")
@@ -113,6 +118,7 @@ def ground_track_figure(trajectory: pd.DataFrame, lat: str, lon: str) -> go.Figu
 
 
 def add_trajectory(page: Page, result: Result) -> None:
+    """A plot of each printed variable against time, and the ground track."""
     trajectory = result.trajectory
     if trajectory is None or "TIME" not in trajectory.columns:
         return
@@ -127,6 +133,7 @@ def add_trajectory(page: Page, result: Result) -> None:
 
 
 def add_summary(page: Page, result: Result) -> None:
+    """Status, reason, deck, units (overrides, clamped lookups)."""
     summary = result.summary
     rows = [("status", result.status), ("reason", summary.get("reason", "")), ("deck", summary.get("deck", "")),
             ("units", summary.get("units", ""))]
@@ -139,6 +146,7 @@ def add_summary(page: Page, result: Result) -> None:
 
 
 def add_events(page: Page, result: Result) -> None:
+    """The values at each event, as summary.json gives them."""
     events = result.events
     if events.empty:
         return
@@ -149,6 +157,7 @@ def add_events(page: Page, result: Result) -> None:
 
 
 def add_search(page: Page, result: Result) -> None:
+    """The search's outcome, constraints, and its iterations plotted."""
     search, iterations = result.summary.get("search"), result.iterations
     if search is None and iterations is None:
         return
@@ -206,6 +215,7 @@ def footprint_figure(samples: pd.DataFrame, x: str, y: str, geographic: bool) ->
 
 
 def add_monte_carlo(page: Page, result: Result) -> None:
+    """Sample counts, statistics and ellipse tables, histograms and footprints."""
     if result.samples is None:
         return
     statistics = result.statistics or {}

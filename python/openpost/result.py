@@ -35,6 +35,7 @@ def split_header(text: str) -> tuple[str, str]:
 
 
 def _with_units(frame: pd.DataFrame, units: dict[str, str], unit_system: str | None) -> pd.DataFrame:
+    """`frame` with its units and unit system in attrs."""
     frame.attrs["units"] = units
     frame.attrs["unit_system"] = unit_system
     return frame
@@ -123,10 +124,12 @@ def load(outdir: Path | str) -> Result:
         raise NotAnOutputFolder(f"{folder}: not an output folder of `openpost run` (none of {', '.join(known)})")
 
     def json_file(name: str) -> dict | None:
+        """The JSON file `name` of the folder, None when absent."""
         path = folder / name
         return json.loads(path.read_text()) if path.is_file() else None
 
     def table(name: str, unit_system: str | None) -> pd.DataFrame | None:
+        """The CSV file `name` of the folder as a table, None when absent."""
         path = folder / name
         return read_table(path, unit_system) if path.is_file() else None
 

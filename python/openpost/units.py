@@ -9,6 +9,7 @@ SECONDS_PER = {"s": 1.0, "min": 60.0, "h": 3600.0}
 
 
 def _factor(table: dict[str, float], unit: str, what: str) -> float:
+    """table[unit], or a ValueError naming the known units."""
     try:
         return table[unit]
     except KeyError:

@@ -26,6 +26,7 @@ def missing(what: str) -> None:
 
 @pytest.fixture(scope="session")
 def openpost_exe() -> Path:
+    """The built program (OPENPOST_EXE, or the default build)."""
     exe = Path(os.environ.get("OPENPOST_EXE", DEFAULT_EXE))
     if not os.access(exe, os.X_OK):
         missing(f"the openpost program is not at {exe} (set OPENPOST_EXE)")

@@ -32,10 +32,12 @@ class Chromium:
     """A headless Chromium process and its DevTools pipe (a context manager)."""
 
     def __init__(self, executable: str, profile: Path, log: Path) -> None:
+        """Start Chromium with its DevTools pipe on descriptors 3 and 4."""
         to_browser, self._commands = os.pipe()
         self._replies, from_browser = os.pipe()
 
-        def as_descriptors_3_and_4() -> None:  # in the child, before exec
+        def as_descriptors_3_and_4() -> None:
+            """In the child, before exec: the pipe ends where Chromium looks for them."""
             os.dup2(to_browser, 3)
             os.dup2(from_browser, 4)
 
@@ -53,9 +55,11 @@ class Chromium:
         self._pending: list[dict] = []  # events read while waiting for something else
 
     def __enter__(self) -> Chromium:
+        """The browser."""
         return self
 
     def __exit__(self, *exc: object) -> None:
+        """Close the browser (kill it if it does not answer)."""
         try:
             self.call("Browser.close")
         except (OSError, EOFError, TimeoutError):
@@ -66,6 +70,7 @@ class Chromium:
         self._log.close()
 
     def _read(self) -> dict:
+        """The next message from Chromium (TimeoutError after TIMEOUT_S of silence)."""
         deadline = time.monotonic() + TIMEOUT_S
         while b"\0" not in self._buffer:
             if not select.select([self._replies], [], [], max(0.0, deadline - time.monotonic()))[0]:

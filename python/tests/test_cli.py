@@ -12,6 +12,7 @@ PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
 
 def openpost(*arguments: str | Path) -> subprocess.CompletedProcess:
+    """`python3 -m openpost ARGUMENTS` with this source's package."""
     env = {**os.environ, "PYTHONPATH": str(PACKAGE_DIR)}
     return subprocess.run([sys.executable, "-m", "openpost", *map(str, arguments)], capture_output=True, text=True, env=env,
                           timeout=120)

@@ -17,6 +17,7 @@ COVARIANCE = np.array([[4.0, 1.2], [1.2, 1.0]])  # eigenvalues 4.421 and 0.579
 
 @pytest.fixture(scope="module")
 def gaussian() -> np.ndarray:
+    """N points of a Gaussian of known mean and covariance."""
     return np.random.default_rng(7).multivariate_normal([10.0, -3.0], COVARIANCE, size=N)
 
 

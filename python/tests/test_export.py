@@ -20,6 +20,7 @@ FT = 0.3048
 
 
 def kml_points(text: str) -> np.ndarray:
+    """The (lon, lat, h) triples of a KML coordinates text."""
     return np.array([[float(v) for v in point.split(",")] for point in text.split()])
 
 

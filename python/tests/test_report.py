@@ -14,6 +14,7 @@ PLOTLY_BANNER = "Copyright 2012-2021, Plotly, Inc."
 
 
 def plot_divs(page: str) -> list[str]:
+    """The ids of the page's plot divs."""
     return re.findall(r'<div id="(plot-\d+)" class="plot">', page)
 
 

@@ -32,6 +32,7 @@ console.log("a log line is no fault"); console.error("deliberate error"); undefi
 
 @pytest.fixture(scope="module")
 def artifacts(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """The folder that keeps the screenshots."""
     folder = Path(os.environ.get("OPENPOST_TEST_ARTIFACTS") or tmp_path_factory.mktemp("artifacts"))
     folder.mkdir(parents=True, exist_ok=True)
     return folder
@@ -40,6 +41,7 @@ def artifacts(tmp_path_factory: pytest.TempPathFactory) -> Path:
 @pytest.fixture(scope="module")
 def visits(artifacts: Path, tmp_path_factory: pytest.TempPathFactory,
            entry_dir: Path, search_dir: Path, monte_dir: Path) -> dict[str, PageVisit]:
+    """The three reports and a faulty page, each visited once."""
     executable = shutil.which("chromium") or shutil.which("chromium-browser")
     if executable is None:
         missing("chromium is not installed: the report pages were not opened in a browser")

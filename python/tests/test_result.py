@@ -15,6 +15,7 @@ from openpost.result import NotAnOutputFolder, Result, frame_from_columns, load,
 
 
 def read_csv(path: Path) -> tuple[list[str], list[list[str]]]:
+    """The header and rows of a CSV file, as texts."""
     with path.open(newline="") as f:
         rows = list(csv.reader(f))
     return rows[0], rows[1:]
