@@ -10,7 +10,7 @@ from matplotlib.figure import Figure
 
 from openpost import plot
 from openpost.columns import MissingVariables
-from openpost.result import load
+from openpost.result import Result, frame_from_columns, load
 
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -131,3 +131,17 @@ def test_nothing_to_plot(tmp_path: Path) -> None:
     (tmp_path / "summary.json").write_text('{"status": "aborted", "events": []}')
     with pytest.raises(MissingVariables, match="nothing to plot"):
         plot.write_all(tmp_path)
+
+
+def test_ground_track_across_the_date_line() -> None:
+    """A track from 170 E to 170 W stays one line, from 170 to 190 deg; frames as the compiled API makes them."""
+    headers = ["TIME[s]", "GDLAT[deg]", "LONG[deg]", "EVENT"]
+    data = np.array([[0.0, 10.0, 170.0, 1.0], [1.0, 11.0, 179.0, np.nan], [2.0, 12.0, -179.0, np.nan],
+                     [3.0, 13.0, -170.0, 2.0]])
+    result = Result.from_parts({"status": "done", "units": "METRIC", "deck": "x.deck"},
+                               trajectory=frame_from_columns(headers, data, "METRIC"))
+    (ax,) = plot.ground_track(result).axes
+    track, events = ax.get_lines()
+    assert np.asarray(track.get_xdata()) == pytest.approx([170.0, 179.0, 181.0, 190.0])
+    assert np.asarray(events.get_xdata()) == pytest.approx([170.0, 190.0])
+    assert [t.get_text() for t in ax.texts] == ["event 1", "event 2"]
