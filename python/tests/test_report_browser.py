@@ -39,18 +39,24 @@ def artifacts(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def visits(artifacts: Path, tmp_path_factory: pytest.TempPathFactory,
-           entry_dir: Path, search_dir: Path, monte_dir: Path) -> dict[str, PageVisit]:
-    """The three reports and a faulty page, each visited once."""
+def chromium() -> str:
+    """The Chromium program (before the runs the reports need: a skip costs nothing)."""
     executable = shutil.which("chromium") or shutil.which("chromium-browser")
     if executable is None:
         missing("chromium is not installed: the report pages were not opened in a browser")
+    return executable
+
+
+@pytest.fixture(scope="module")
+def visits(chromium: str, artifacts: Path, tmp_path_factory: pytest.TempPathFactory,
+           entry_dir: Path, search_dir: Path, monte_dir: Path) -> dict[str, PageVisit]:
+    """The three reports and a faulty page, each visited once."""
     work = tmp_path_factory.mktemp("browser")
     pages = {kind: write_report(folder, work / f"{kind}.html")
              for kind, folder in (("trajectory", entry_dir), ("search", search_dir), ("monte_carlo", monte_dir))}
     pages["faulty"] = work / "faulty.html"
     pages["faulty"].write_text(FAULTY_PAGE)
-    with Chromium(executable, work / "profile", work / "chromium.log") as browser:
+    with Chromium(chromium, work / "profile", work / "chromium.log") as browser:
         return {kind: browser.visit(page.as_uri(), DRAWN_TRACES, artifacts / f"report_{kind}.png")
                 for kind, page in pages.items()}
 
