@@ -38,7 +38,7 @@ def artifacts(tmp_path_factory: pytest.TempPathFactory) -> Path:
     return folder
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")  # session: set up before the session's output folders
 def chromium() -> str:
     """The Chromium program (before the runs the reports need: a skip costs nothing)."""
     executable = shutil.which("chromium") or shutil.which("chromium-browser")
