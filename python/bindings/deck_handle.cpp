@@ -37,7 +37,8 @@ class RowCollector final : public sim::TrajectoryObserver {
       : columns_(columns), units_(units), values_(values) {}
 
   void row(const VariableValues& values, std::optional<double> event) override {
-    for (const output::Column& c : columns_) values_.push_back(from_si(values[c.variable], c.dimension, units_));
+    for (const output::Column& c : columns_)
+      values_.push_back(from_si(output::printed_value(c, values[c.variable]), c.dimension, units_));
     values_.push_back(event.value_or(std::numeric_limits<double>::quiet_NaN()));
   }
 

@@ -37,7 +37,7 @@ add_executable(openpost_docgen
   reference_docs.cpp
   peak_help.cpp)
 target_link_libraries(openpost_docgen PRIVATE openpost_core openpost_math openpost_planet openpost_atmosphere openpost_integrators
-                      openpost_vehicle openpost_orbit openpost_dynamics openpost_events openpost_sim openpost_scenario openpost_input
+                      openpost_vehicle openpost_orbit openpost_dynamics openpost_events openpost_sim openpost_scenario openpost_input openpost_output
                       openpost_warnings fmt::fmt)
 openpost_link_mode(openpost_docgen PLAIN)
 add_custom_target(docs

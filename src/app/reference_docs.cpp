@@ -13,6 +13,7 @@
 #include "openpost/dynamics/initial_state_messages.hpp"
 #include "openpost/events/messages.hpp"
 #include "openpost/core/variables.hpp"
+#include "openpost/output/columns.hpp"
 #include "openpost/input/deck_messages.hpp"
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/integrators/messages.hpp"
@@ -175,6 +176,54 @@ std::string variables_markdown() {
   }
   out += "\n## Other spellings\n\n| name | is |\n|---|---|\n";
   for (const auto& a : catalog::kVariableAliases) out += fmt::format("| `{}` | `{}` |\n", a.alias, a.name);
+  out += "\n## Angle ranges\n\n"
+         "An angle is printed (trajectory.csv, the events of summary.json and of standard output, the Python\n"
+         "package's trajectory) in the range the dictionary gives it. Most are computed there: latitudes and\n"
+         "flight-path angles in [-90, 90] deg, the azimuths and headings (AZVELI AZVELR AZVELA AZWT, TKAZMi,\n"
+         "GDSAZ), LONGI and RASGM in [0, 360) deg, the cone angles and ALPTOT in [0, 180] deg, the attitude\n"
+         "angles a phase does not steer (extracted from [IB]: BETA, BETAI, YAWI and PITR in [-90, 90] deg, the\n"
+         "others in (-180, 180] deg). The angles a steering law commands are its values, which a carried\n"
+         "polynomial takes far past a turn (PITR = -1915 deg after a long coast); these, and the longitudes,\n"
+         "are printed in (-180, 180] deg by whole turns (and so are a peak `MAX`, `MIN` of one):\n\n";
+  {
+    std::string names;
+    for (VariableId v : output::normalized_angles())
+      names += fmt::format("{}`{}`", names.empty() ? "" : ", ", variable_info(v).name);
+    out += names + ".\n\n";
+  }
+  out += "**What the flight sees is the continuous value**, not the printed one: steering laws and their carried\n"
+         "constants, event criteria (`CRITR`), tables, user variables, the search's constraints and cost\n"
+         "(`DEPVR`, `OPTVAR`, summary.json's search results) and Monte Carlo outputs (`MCVR`). An analyst\n"
+         "expects a criterion to see the printed value, but a wrapped angle jumps by 360 deg: an event on\n"
+         "`PITI = -170` would occur at every wrap through -180 deg, the in-step locator would take the jump for a\n"
+         "crossing, and a finite-difference sensitivity across it would be 360 deg over the perturbation. So the\n"
+         "criterion on a steered angle is on the angle the law commands (`CRITR = 'PITI', VALUE = -1000` occurs\n"
+         "where the law reaches -1000 deg, printed as 80 deg; tests/decks/run/angle_wrap.deck), and a printed\n"
+         "value differs from it by whole turns only.\n";
+  out += "\n## Symbols of the manual that are not variables\n\n"
+         "The manual's List of Symbols (`post-symbols.csv`) names, besides the variables above, quantities that\n"
+         "are not outputs of a trajectory:\n\n"
+         "- **Optimizer internals**: `A(I)` (Davidon's deflection matrix), `E(I)` (the constraint functions and\n"
+         "  the active constraint error vector), `WE(I)` (the weighted error vector), `DG(I)` (the change of the\n"
+         "  gradient), `P1`, `P2`, `PINET` (the weighted cost, the weighted constraint error, the estimated net\n"
+         "  cost), `ACOB(J)` (the constraint Jacobian), `NAC`, `NDEPV` (the numbers of active and of all\n"
+         "  constraints), `PROJ(I)` (the projection operators), `S(I)` (the search direction), `U(I)`, `DU(I)`\n"
+         "  (the independent variables and their change), `WU`, `WOPT`, `WE` (the weighting matrices),\n"
+         "  `GAMMA(I)` (the step-size parameters). They belong to an iteration of the search, not to a point of a\n"
+         "  trajectory: a print list or an event criterion has no value of them. The search reports them per\n"
+         "  iteration in iterations.csv and summary.json (cost, constraint errors, step, the independent\n"
+         "  variables; docs/optimize.md); `U(i)` is the `$SEARCH` input of the starting values, and `U` the\n"
+         "  variable above is the inertial velocity's North component, the manual's other use of the letter.\n"
+         "- **Model internals**: `HB` (the base altitude of an atmosphere layer) and `EO(I)` (the Euler\n"
+         "  parameters, the quaternion of rate steering, whose attitude is [LB] above and IB11..IB33).\n"
+         "- **General variables** `GINTJ`, `DGENV` (POST's general state and dependent variables, user-coded\n"
+         "  in Fortran): served by the user variables of `$VARDEF` (below), any expression of the dictionary's\n"
+         "  variables, and by the user integrals `INTG1`..`INTG10` of `INTGV` for a general state variable.\n"
+         "- **Not modelled**: `AMXB`, the aerodynamic rolling moment. The aerodynamic model is the point mass's\n"
+         "  (forces, and the pitch and yaw moments `AMYB`, `AMZB` of static trim, Eqs. VI-19, VI-23); it has no\n"
+         "  rolling-moment coefficient, so a rolling moment would be 0 by construction. It comes with the\n"
+         "  rolling-moment tables `CLLT` of the 6-DOF capability (DECK.md section 7). `ROLBDD`, `PITBDD`,\n"
+         "  `YAWBDD`, the body angular accelerations, need the same 6-DOF model.\n";
   out += "\n## Peaks\n\n";
   out += peak_variables_text();
   out += "\n## User variables ($VARDEF)\n\n";

@@ -39,7 +39,8 @@ class CsvRows final : public sim::TrajectoryObserver {
       : csv_(path, columns, units), columns_(std::move(columns)), row_(columns_.size()) {}
 
   void row(const VariableValues& values, std::optional<double> event) override {
-    for (std::size_t i = 0; i < columns_.size(); ++i) row_[i] = values[columns_[i].variable];
+    for (std::size_t i = 0; i < columns_.size(); ++i)
+      row_[i] = output::printed_value(columns_[i], values[columns_[i].variable]);
     csv_.add_row(row_, event);
   }
   void commit() { csv_.commit(); }
@@ -58,7 +59,7 @@ void print_event_table(const sim::FlightResult& result, const std::vector<output
   for (const sim::EventOccurrence& e : result.events) {
     std::string line = fmt::format("{:>10} {:>16.6f}", e.number, e.time_s);
     for (const output::Column& c : columns)
-      line += fmt::format(" {:>18.10g}", from_si(e.values[c.variable], c.dimension, units));
+      line += fmt::format(" {:>18.10g}", from_si(output::printed_value(c, e.values[c.variable]), c.dimension, units));
     say("{}\n", line);
   }
 }

@@ -44,7 +44,7 @@ output::RunSummary summary_of(const input::Deck& deck, const sim::FlightResult& 
   summary.clamped_lookups = result.clamp_counts;
   for (const sim::EventOccurrence& e : result.events) {
     output::EventRecord record{e.number, e.time_s, {}};
-    for (const output::Column& c : columns) record.values_si.emplace_back(c, e.values[c.variable]);
+    for (const output::Column& c : columns) record.values_si.emplace_back(c, output::printed_value(c, e.values[c.variable]));
     summary.events.push_back(std::move(record));
   }
   return summary;

@@ -16,7 +16,8 @@ SunGeometry make_sun_geometry(const SunSettings& settings) {
   const double delta = settings.sun_declination_rad;
   const Vec3 u_sun_M(std::cos(delta) * std::cos(alpha), std::cos(delta) * std::sin(alpha),
                      std::sin(delta));
-  return SunGeometry{.C_MI = C_MI, .u_sun_M = u_sun_M, .u_sun_I = C_MI.transpose() * u_sun_M};
+  return SunGeometry{.C_MI = C_MI, .u_sun_M = u_sun_M, .u_sun_I = C_MI.transpose() * u_sun_M,
+                     .greenwich_ra_rad = settings.greenwich_hour_angle_rad};
 }
 
 SunAngles sun_angles(const SunGeometry& sun, const Mat3& C_BI) {

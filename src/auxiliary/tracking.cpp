@@ -32,6 +32,7 @@ StationSite make_station_site(const planet::Spheroid& shape, const TrackingStati
       -sl, cl, 0.0,                     //
       -cp * cl, -cp * sl, -sp;
   site.elevation_mask_rad = station.elevation_mask_rad;
+  site.height_m = station.height_m;
   return site;
 }
 

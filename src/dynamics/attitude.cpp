@@ -47,19 +47,20 @@ Mat3 velocity_frame_C_AG(const Vec3& v_G) {
 Attitude evaluate_attitude(const FlightModel& model, std::span<const double> x, const Mat3& C_GI, const Vec3& v_air_G,
                            VariableValues& values, const SolvedAngles& solved) {
   const std::optional<guidance::AngleSet> steered_set = steered_angle_set(model);
-  // [GA] only where it is read: aerodynamic steering and the aerodynamic angles' outputs.
+  // [GA] only where it is read: aerodynamic steering and the aerodynamic angles' outputs; that of
+  // the inertial velocity for the inertial aerodynamic angles.
   const bool needs_C_AG = steered_set == guidance::AngleSet::aerodynamic || model.derivative_needs_aerodynamic_angles;
-  const guidance::ReferenceFrames frames{.C_LI = model.C_LI, .C_GI = C_GI,
-                                         .C_AG = needs_C_AG ? velocity_frame_C_AG(v_air_G) : Mat3::Identity()};
+  const bool needs_C_AG_inertial = steered_set == guidance::AngleSet::inertial_aerodynamic;
+  const guidance::ReferenceFrames frames{
+      .C_LI = model.C_LI, .C_GI = C_GI, .C_AG = needs_C_AG ? velocity_frame_C_AG(v_air_G) : Mat3::Identity(),
+      .C_AG_inertial = needs_C_AG_inertial ? velocity_frame_C_AG(C_GI * components(values, kVelocity))
+                                           : Mat3::Identity()};
   Attitude a;
   if (const auto* angular = std::get_if<guidance::AngularSteering>(&model.steering)) {
     std::array<double, 3> angles = guidance::commanded_angles(*angular, values);
     for (std::size_t k = 0; k < 3; ++k) angles[k] = solved[k].value_or(angles[k]);
     a.C_BI = guidance::attitude_C_BI(*angular, angles, frames);
-    const Triple& ids = angular->set == guidance::AngleSet::aerodynamic  ? kAerodynamicAngles
-                        : angular->set == guidance::AngleSet::inertial_euler ? kInertialEuler
-                                                                            : kRelativeEuler;
-    set_angles(values, ids, angles);
+    set_angles(values, guidance::angle_variables(angular->set), angles);
   } else {
     // Rate steering: [LB] from the integrated quaternion (Eq. III-4, normalised on use); its rate
     // comes after the forces (evaluate_body_rates).
@@ -103,6 +104,12 @@ void evaluate_unsteered_attitude(const FlightModel& model, const Mat3& C_BI, con
       set_angles(values, kAerodynamicAngles, {aero.attack_rad, aero.sideslip_rad, aero.bank_rad});
     }
     values[kTotalAlpha] = vehicle::total_angle_of_attack_rad(C_BA.col(0));  // Eq. V-20
+    // The same angles about the inertial velocity (Fig. III-8): [GA] of V_I in G.
+    if (steered_set != guidance::AngleSet::inertial_aerodynamic) {
+      const Mat3 C_AG_inertial = velocity_frame_C_AG(C_GI * components(values, kVelocity));
+      const math::AerodynamicAngles aero = math::aerodynamic_from_C_BA(C_BI * (C_AG_inertial * C_GI).transpose());
+      set_angles(values, kInertialAerodynamicAngles, {aero.attack_rad, aero.sideslip_rad, aero.bank_rad});
+    }
   }
   if (!outputs.euler) return;
   if (steered_set != guidance::AngleSet::inertial_euler) {

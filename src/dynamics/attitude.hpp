@@ -36,7 +36,7 @@ using SolvedAngles = std::array<std::optional<double>, 3>;
 
 // Which attitude outputs not commanded by the steering to compute.
 struct AttitudeOutputs {
-  bool aerodynamic = false;  // ALPHA BETA BNKANG (unless steered) and ALPTOT (Eqs. VII-8, V-20)
+  bool aerodynamic = false;  // ALPHA BETA BNKANG, ALPHAI BETAI BNKANI (unless steered) and ALPTOT (Eqs. VII-8, V-20)
   bool euler = false;        // the inertial (Eq. VII-9) and relative (Eq. VII-10) Euler angles, unless steered
 };
 

@@ -56,11 +56,34 @@ void set_velocity_margin(const FlightModel& model, VariableValues& values) {
   values[kExcessVelocity] = values[kVelocityMargin] - values[kMarginRequired];
 }
 
+// The frame matrices of the "frames" category (catalog/frame_variables.hpp), nine elements each in
+// kFrameMatrices' order, row by row.
+void set_frames(const FlightModel& model, const Mat3& C_GI, VariableValues& values) {
+  constexpr std::size_t kFirst = static_cast<std::size_t>(variable_id("IG11"));
+  static_assert(static_cast<std::size_t>(variable_id("RB33")) == kFirst + 9 * catalog::kFrameMatrices.size() - 1);
+  Mat3 C_BR;  // Eq. III-11
+  C_BR << -1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, -1.0;
+  const std::array<Mat3, 6> matrices{
+      C_GI,                                                              // [IG], Eq. III-6
+      model.C_LI,                                                        // [IL], Eq. III-2
+      math::make_C_EI(model.planet.rotation_rate_rad_s, values[kTime]),  // [IP], Eq. III-10
+      velocity_frame_C_AG(C_GI * components(values, kAirVelocity)),      // [GA], Eq. III-8
+      body_axes_C_BI(values) * model.C_LI.transpose(),                   // [LB] = [IB][IL]^T
+      C_BR,                                                              // [RB]
+  };
+  for (std::size_t m = 0; m < matrices.size(); ++m)
+    for (Eigen::Index i = 0; i < 3; ++i)
+      for (Eigen::Index j = 0; j < 3; ++j)
+        values[static_cast<VariableId>(kFirst + 9 * m + static_cast<std::size_t>(3 * i + j))] = matrices[m](i, j);
+}
+
 }  // namespace
 
 bool is_unsteered_aerodynamic_angle(const FlightModel& model, VariableId variable) {
+  const std::optional<guidance::AngleSet> steered = steered_angle_set(model);
   return variable == kTotalAlpha ||
-         (in(kAerodynamicAngles, variable) && steered_angle_set(model) != guidance::AngleSet::aerodynamic);
+         (in(kAerodynamicAngles, variable) && steered != guidance::AngleSet::aerodynamic) ||
+         (in(kInertialAerodynamicAngles, variable) && steered != guidance::AngleSet::inertial_aerodynamic);
 }
 
 bool is_unsteered_euler_angle(const FlightModel& model, VariableId variable) {
@@ -97,6 +120,7 @@ AuxiliaryGroups auxiliary_groups_of(const FlightModel& model, VariableId variabl
   g.attitude_rates = std::ranges::find(kAttitudeAngleRates, variable) != kAttitudeAngleRates.end() ||
                      (in(kBodyRates, variable) && steered_angle_set(model).has_value());
   g.velocity_margin = variable == kVelocityMargin || variable == kMarginRequired || variable == kExcessVelocity;
+  g.frames = category == "frames";
   return g;
 }
 
@@ -167,6 +191,7 @@ void evaluate_auxiliary(const FlightModel& model, std::span<const double> x, Var
   if (groups.target) set_target(model, values);
   if (groups.attitude_rates) set_attitude_rates(model, x, values);
   if (groups.velocity_margin) set_velocity_margin(model, values);
+  if (groups.frames) set_frames(model, C_GI, values);
 }
 
 }  // namespace openpost::dynamics

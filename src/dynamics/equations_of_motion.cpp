@@ -6,6 +6,7 @@
 #include "openpost/core/constants.hpp"
 #include "openpost/dynamics/flight_messages.hpp"
 #include "openpost/dynamics/state_layout.hpp"
+#include "openpost/math/angles.hpp"
 #include "openpost/math/frames.hpp"
 #include "openpost/planet/geodetic.hpp"
 #include "attitude.hpp"
@@ -74,10 +75,14 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   values[kRadius] = radius;
   values[kSurfaceRadius] = model.spheroid.surface_radius_from_sin_lat_m(r_I.z() / radius);
   values[kAltitude] = altitude_m;
+  // Geopotential altitude, Eq. IV-6: H = R_A h / (R_A + h), R_A the mean of RE and RP.
+  const double mean_radius_m = 0.5 * (model.spheroid.equatorial_radius_m() + model.spheroid.polar_radius_m());
+  values[kGeopotentialAltitude] = mean_radius_m * altitude_m / (mean_radius_m + altitude_m);
   const Mat3 C_GI = math::make_C_GI(r_I, equatorial_distance, radius);
 
   // Inertial, planet-relative and atmosphere-relative velocities (Eqs. IV-16 to IV-18, VII-7).
   set_components(values, kVelocity, v_I);
+  set_components(values, kInertialVelocityG, C_GI * v_I);
   values[kInertialSpeed] = v_I.norm();
   const Vec3 v_rel_I = v_I - omega_I.cross(r_I);
   const Vec3 v_rel_G = C_GI * v_rel_I;
@@ -87,9 +92,12 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   const Vec3 wind_G = model.wind.calm() ? Vec3::Zero() : model.wind.wind_G(values[model.wind_argument]);
   const Vec3 wind_I = atmosphere::wind_I(wind_G, C_GI);
   set_components(values, kWind, wind_I);
+  // The wind's azimuth, where it blows to (AZW + AZWB of Eq. IV-16); 0 with no horizontal wind.
+  values[kWindAzimuth] = wind_G.x() != 0.0 || wind_G.y() != 0.0 ? math::wrap_two_pi(std::atan2(wind_G.y(), wind_G.x())) : 0.0;
   const Vec3 v_air_I = v_rel_I - wind_I;
   const Vec3 v_air_G = v_rel_G - wind_G;
   set_components(values, kAirVelocity, v_air_I);
+  set_components(values, kAirVelocityG, v_air_G);
   const double airspeed = v_air_I.norm();
   values[kAirspeed] = airspeed;
   if (model.derivative_auxiliary.any()) evaluate_auxiliary(model, x, values, model.derivative_auxiliary);
@@ -141,6 +149,13 @@ void evaluate_derivative(const FlightModel& model, double t, std::span<const dou
   const Mat3& C_BI = forces.C_BI;
   const vehicle::PropulsionOutput& thrust = forces.thrust;
   const Vec3& sensed_I = forces.sensed_I;
+  set_components(values, kAirVelocityB, C_BI * v_air_I);
+  // The sensed acceleration's vertical component (along the geocentric radius, up) and the
+  // magnitude of its horizontal part.
+  const Vec3 up_I = r_I / radius;
+  const double vertical = sensed_I.dot(up_I);
+  values[kVerticalAcceleration] = vertical;
+  values[kHorizontalAcceleration] = (sensed_I - vertical * up_I).norm();
 
   // The weight flow, dW/dt = -W_dot (Eq. V-4).
   if (thrust.weight_flow_N_s > 0.0 && !(mass_kg > 0.0))

@@ -1,5 +1,6 @@
 #include "auxiliary_outputs.hpp"
 #include "openpost/auxiliary/sun.hpp"
+#include "openpost/math/angles.hpp"
 #include "variable_groups.hpp"
 
 namespace openpost::dynamics {
@@ -8,6 +9,9 @@ void set_sun(const FlightModel& model, VariableValues& values) {
   using namespace variable_groups;
   const auxiliary::SunGeometry& sun = model.auxiliary.sun;
   const Vec3 r_I = components(values, kPosition);
+  // Eq. III-12: theta = GHA + OMEGA t, Greenwich having turned from its right ascension at t = 0.
+  values[variable_id("RASGM")] =
+      math::wrap_two_pi(sun.greenwich_ra_rad + model.planet.rotation_rate_rad_s * values[kTime]);
   // Eqs. VII-31, VII-32: the vernal-equinox frame is inertial, a constant turn of I about z.
   set_components(values, {variable_id("XVE"), variable_id("YVE"), variable_id("ZVE")}, sun.C_MI * r_I);
   set_components(values, {variable_id("VXVE"), variable_id("VYVE"), variable_id("VZVE")},

@@ -18,6 +18,11 @@ static_assert(static_cast<std::size_t>(variable_id("TKRNG2")) == kFirstTrackingV
 static_assert(static_cast<std::size_t>(variable_id("SLOS103")) ==
               kFirstTrackingVariable + catalog::kTrackingStationCount * kTrackingVariablesPerStation - 1);
 
+// The stations' heights TRKHT1 .. TRKHT10, after the other tracking variables.
+constexpr std::size_t kFirstStationHeight = static_cast<std::size_t>(variable_id("TRKHT1"));
+static_assert(static_cast<std::size_t>(variable_id("TRKHT10")) ==
+              kFirstStationHeight + catalog::kTrackingStationCount - 1);
+
 VariableId station_variable(std::size_t station, std::size_t k) {
   return static_cast<VariableId>(kFirstTrackingVariable + station * kTrackingVariablesPerStation + k);
 }
@@ -41,6 +46,7 @@ void set_tracking(const FlightModel& model, VariableValues& values) {
              look.visibility_rad, look.space_loss_dB[0], look.space_loss_dB[1], look.space_loss_dB[2]};
     }
     for (std::size_t k = 0; k < out.size(); ++k) values[station_variable(i, k)] = out[k];
+    values[static_cast<VariableId>(kFirstStationHeight + i)] = site ? site->height_m : kNaN;
   }
 }
 

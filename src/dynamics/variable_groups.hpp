@@ -22,6 +22,13 @@ inline constexpr Triple kVelocity{variable_id("VXI"), variable_id("VYI"), variab
 inline constexpr VariableId kInertialSpeed = variable_id("VELI");
 inline constexpr Triple kRelativeVelocity{variable_id("VRXI"), variable_id("VRYI"), variable_id("VRZI")};
 inline constexpr Triple kRelativeVelocityG{variable_id("UR"), variable_id("VR"), variable_id("WR")};
+inline constexpr Triple kInertialVelocityG{variable_id("U"), variable_id("V"), variable_id("W")};
+inline constexpr Triple kAirVelocityG{variable_id("UA"), variable_id("VA"), variable_id("WA")};
+inline constexpr Triple kAirVelocityB{variable_id("UB"), variable_id("VB"), variable_id("WB")};
+inline constexpr VariableId kWindAzimuth = variable_id("AZWT");
+inline constexpr VariableId kGeopotentialAltitude = variable_id("HT");
+inline constexpr VariableId kHorizontalAcceleration = variable_id("AHORIZ");
+inline constexpr VariableId kVerticalAcceleration = variable_id("AVERT");
 inline constexpr VariableId kRelativeSpeed = variable_id("VELR");
 inline constexpr Triple kWind{variable_id("WXI"), variable_id("WYI"), variable_id("WZI")};
 inline constexpr Triple kAirVelocity{variable_id("VAXI"), variable_id("VAYI"), variable_id("VAZI")};
@@ -36,6 +43,7 @@ inline constexpr VariableId kReynolds = variable_id("REYNO");
 inline constexpr Triple kInertialEuler{variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
 inline constexpr Triple kRelativeEuler{variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
 inline constexpr Triple kAerodynamicAngles{variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
+inline constexpr Triple kInertialAerodynamicAngles{variable_id("ALPHAI"), variable_id("BETAI"), variable_id("BNKANI")};
 // [IB] = C_BI row by row.
 inline constexpr std::array kBodyAxes{variable_id("IB11"), variable_id("IB12"), variable_id("IB13"),
                                       variable_id("IB21"), variable_id("IB22"), variable_id("IB23"),

@@ -20,6 +20,8 @@ Mat3 attitude_C_BI(AngleSet set, const std::array<math::CosSin, 3>& cs, const Re
       return math::make_C_BL(cs[0], cs[1], cs[2]) * frames.C_LI;
     case AngleSet::relative_euler:  // yaw, pitch, roll
       return math::make_C_BG(cs[0], cs[1], cs[2]) * frames.C_GI;
+    case AngleSet::inertial_aerodynamic:  // alpha, beta, bank about the inertial velocity (Fig. III-8)
+      return math::make_C_BA(cs[2], cs[1], cs[0]) * frames.C_AG_inertial * frames.C_GI;
   }
   return Mat3::Identity();
 }
@@ -75,6 +77,7 @@ std::array<VariableId, 3> angle_variables(AngleSet set) {
     case AngleSet::aerodynamic: return {variable_id("ALPHA"), variable_id("BETA"), variable_id("BNKANG")};
     case AngleSet::inertial_euler: return {variable_id("ROLI"), variable_id("YAWI"), variable_id("PITI")};
     case AngleSet::relative_euler: return {variable_id("YAWR"), variable_id("PITR"), variable_id("ROLR")};
+    case AngleSet::inertial_aerodynamic: return {variable_id("ALPHAI"), variable_id("BETAI"), variable_id("BNKANI")};
   }
   return {};
 }

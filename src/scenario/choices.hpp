@@ -46,11 +46,17 @@ inline constexpr std::array kIntegralSpans{Choice{"FLIGHT", IntegralSpan::flight
 static_assert(maps_every_choice("INTGSP", kIntegralSpans));
 
 // STEER: an angle set steered channel by channel, or the body rates.
-enum class SteeringOption { aerodynamic, inertial, relative, rates };
+enum class SteeringOption { aerodynamic, inertial, relative, rates, inertial_aerodynamic };
 inline constexpr std::array kSteeringOptions{
     Choice{"AERO", SteeringOption::aerodynamic}, Choice{"INERTIAL", SteeringOption::inertial},
-    Choice{"RELATIVE", SteeringOption::relative}, Choice{"RATES", SteeringOption::rates}};
+    Choice{"RELATIVE", SteeringOption::relative}, Choice{"RATES", SteeringOption::rates},
+    Choice{"AEROI", SteeringOption::inertial_aerodynamic}};
 static_assert(maps_every_choice("STEER", kSteeringOptions));
+
+// LATLTP: the kind of latitude LATL is, the launch frame's x axis along the normal or the radius.
+inline constexpr std::array kLaunchLatitudeKinds{Choice{"GEODETIC", sim::LaunchLatitude::geodetic},
+                                                 Choice{"GEOCENTRIC", sim::LaunchLatitude::geocentric}};
+static_assert(maps_every_choice("LATLTP", kLaunchLatitudeKinds));
 
 // <channel>LAW: the law of one steering channel (Eqs. V-62 to V-65).
 enum class ChannelLawKind { polynomial, table, linear, feedback };

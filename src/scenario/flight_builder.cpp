@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "choices.hpp"
 #include "event_builder.hpp"
 #include "openpost/core/deck_variables.hpp"
 #include "event_specs.hpp"
@@ -78,7 +79,8 @@ class FlightBuilder {
     const input::InputSet& in = first.inputs;
     flight_.units = deck_.units;
     flight_.range_reference = input::range_reference_settings(deck_);
-    flight_.launch_frame = {.latitude_rad = in.real(input_id("LATL")),
+    flight_.launch_frame = {.latitude_kind = input::choice(in, input_id("LATLTP"), choices::kLaunchLatitudeKinds),
+                            .latitude_rad = in.real(input_id("LATL")),
                             .longitude_rad = in.real(input_id("LONL")),
                             .azimuth_rad = in.real_or_default(input_id("AZL"))};
     flight_.final_event_number = in.real(input_id("FESN")).value_or(0.0);

@@ -67,14 +67,21 @@ struct Channel {
   }
 };
 
-const std::array<Channel, 6>& channels() {
-  static const std::array<Channel, 6> all{
+// The aerodynamic and the inertial aerodynamic sets share the ALP, BET and BNK law inputs; only
+// their constants differ (ALPHA or ALPHAI, ...).
+constexpr std::size_t kChannelsWithOwnLaws = 6;  // the first six: each prefix once
+
+const std::array<Channel, 9>& channels() {
+  static const std::array<Channel, 9> all{
       Channel{"ALP", "angle of attack", input::input_id("ALPHA")},
       Channel{"BET", "sideslip angle", input::input_id("BETA")},
       Channel{"BNK", "bank angle", input::input_id("BNKANG")},
       Channel{"ROL", "roll angle", std::nullopt},
       Channel{"YAW", "yaw angle", std::nullopt},
       Channel{"PIT", "pitch angle", std::nullopt},
+      Channel{"ALP", "inertial angle of attack", input::input_id("ALPHAI")},
+      Channel{"BET", "inertial sideslip angle", input::input_id("BETAI")},
+      Channel{"BNK", "inertial bank angle", input::input_id("BNKANI")},
   };
   return all;
 }
@@ -85,6 +92,7 @@ std::array<std::size_t, 3> set_channels(AngleSet set) {
     case AngleSet::aerodynamic: return {0, 1, 2};
     case AngleSet::inertial_euler: return {3, 4, 5};
     case AngleSet::relative_euler: return {4, 5, 3};
+    case AngleSet::inertial_aerodynamic: return {6, 7, 8};
   }
   return {0, 1, 2};
 }
@@ -109,20 +117,35 @@ class SteeringBuilder {
     sim::SteeringStart start;
     if (option == choices::SteeringOption::rates) {
       model.steering = rate_steering(start);
-      for (const Channel& c : channels()) unused_channel(c, "STEER = 'RATES' steers by body rates");
+      for (std::size_t c = 0; c < kChannelsWithOwnLaws; ++c)
+        unused_channel(channels()[c], "STEER = 'RATES' steers by body rates");
+      for (std::size_t c = kChannelsWithOwnLaws; c < channels().size(); ++c)
+        unused_if_set(*channels()[c].constant, "STEER = 'RATES' steers by body rates");
     } else {
       const AngleSet set = option == choices::SteeringOption::inertial   ? AngleSet::inertial_euler
                            : option == choices::SteeringOption::relative ? AngleSet::relative_euler
-                                                                         : AngleSet::aerodynamic;
+                           : option == choices::SteeringOption::inertial_aerodynamic
+                               ? AngleSet::inertial_aerodynamic
+                               : AngleSet::aerodynamic;
       guidance::AngularSteering steering{.set = set, .channels = {}, .constant_angles = {}};
       const std::array<std::size_t, 3> used = set_channels(set);
       for (std::size_t k = 0; k < 3; ++k) steering.channels[k] = channel_law(channels()[used[k]], start.carried[k]);
-      for (std::size_t c = 0; c < channels().size(); ++c)
-        if (std::find(used.begin(), used.end(), c) == used.end())
-          unused_channel(channels()[c], [&] {
-            return fmt::format("STEER = '{}' does not steer the {}", input::choice_name(choices::kSteeringOptions, option),
-                               channels()[c].label);
-          });
+      const auto not_steered = [&](std::size_t c) {
+        return [&, c] {
+          return fmt::format("STEER = '{}' does not steer the {}", input::choice_name(choices::kSteeringOptions, option),
+                             channels()[c].label);
+        };
+      };
+      const auto prefix_used = [&](std::size_t c) {
+        return std::any_of(used.begin(), used.end(), [&](std::size_t u) { return channels()[u].prefix == channels()[c].prefix; });
+      };
+      for (std::size_t c = 0; c < kChannelsWithOwnLaws; ++c)
+        if (!prefix_used(c)) unused_channel(channels()[c], not_steered(c));
+      // ALPHAI, BETAI, BNKANI are the inertial aerodynamic channels' constants only (ALPHA, BETA,
+      // BNKANG are outputs too, and initialise rate steering: any set may leave them set).
+      if (set != AngleSet::inertial_aerodynamic)
+        for (std::size_t c = kChannelsWithOwnLaws; c < channels().size(); ++c)
+          unused_if_set(*channels()[c].constant, not_steered(c));
       for (const InputId rate : kRateSteeringInputs)
         unused_if_set(rate, "only rate steering (STEER = 'RATES') uses it");
       model.steering = std::move(steering);

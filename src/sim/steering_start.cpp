@@ -1,6 +1,7 @@
 #include "steering_start.hpp"
 
 #include <array>
+#include <cmath>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -59,7 +60,13 @@ VariableValues values_at_start(dynamics::FlightModel& model, const VariableValue
 
 Mat3 launch_frame(const LaunchFrameSettings& launch, const planet::Spheroid& spheroid, const Vec3& initial_position_E_m) {
   const planet::GeodeticPosition site = planet::geodetic_from_r_E(spheroid, initial_position_E_m);
-  return math::make_C_LI(launch.latitude_rad.value_or(site.lat_rad), launch.longitude_rad.value_or(site.lon_rad),
+  // The site's own latitude of the kind asked: geodetic (x_L along the normal, the local vertical)
+  // or geocentric (x_L along the radius vector), p. III-3.
+  const Vec3& r = initial_position_E_m;
+  const double site_lat_rad = launch.latitude_kind == LaunchLatitude::geocentric
+                                  ? std::atan2(r.z(), std::sqrt(r.x() * r.x() + r.y() * r.y()))
+                                  : site.lat_rad;
+  return math::make_C_LI(launch.latitude_rad.value_or(site_lat_rad), launch.longitude_rad.value_or(site.lon_rad),
                          launch.azimuth_rad);
 }
 

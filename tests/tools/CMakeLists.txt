@@ -36,6 +36,13 @@ function(openpost_output_file_test name file regex)
     COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND};-E;cat;${file}" -DEXPECT_STATUS=0
             "-DEXPECT_OUTPUT=${regex}" -P ${PROJECT_SOURCE_DIR}/tools/expect_exit.cmake)
 endfunction()
+# Angles print in their ranges while the flight keeps them continuous (docs/variables.md): PITI is
+# -1000 deg at the event on it (printed 80), -1915 deg at t = 2005 s (printed -115).
+openpost_cli_test(run_angle_wrap 0 "final event 3 at t = 2005 s" run ${PROJECT_SOURCE_DIR}/tests/decks/run/angle_wrap.deck
+  -o ${run_dir}/angle_wrap)
+openpost_output_file_test(run_angle_wrap_trajectory ${run_dir}/angle_wrap/trajectory.csv
+  "^TIME\\[s\\],PITI\\[deg\\],EVENT\n0,90,1\n10(90|89)(\\.[0-9]+)?,(80|79\\.9+[0-9]*|80\\.0+[0-9]*),2\n2005,(-115|-115\\.0+[0-9]*|-114\\.9+[0-9]*),3\n$")
+set_tests_properties(app.run_angle_wrap_trajectory PROPERTIES DEPENDS app.run_angle_wrap)
 openpost_output_file_test(run_example_trajectory ${run_dir}/example/trajectory.csv
   "^TIME\\[s\\],ALTITO\\[ft\\],GDLAT\\[deg\\],LONG\\[deg\\],VELR\\[ft/s\\],DYNP\\[lbf/ft\\^2\\],MACH,EVENT\n0,.*,1\n0.1,.*\n30,16284.44[0-9]*,.*,100\n$")
 openpost_output_file_test(run_example_summary ${run_dir}/example/summary.json

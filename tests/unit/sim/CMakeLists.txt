@@ -27,6 +27,8 @@ openpost_add_unit_tests(sim LINK openpost_scenario openpost_input SOURCES
   peaks_test.cpp
   # user variables ($VARDEF): against the dictionary's, as criterion, integrand, multiplier, peak
   user_variables_test.cpp
+  # issue 25: inertial aerodynamic angles, the geocentric launch frame, the symbol list's outputs
+  manual_gaps_test.cpp
   # checkpoints: a resumed flight is the flight from the start, bit for bit
   checkpoint_test.cpp
 )

@@ -24,6 +24,7 @@ struct SunGeometry {
   Mat3 C_MI = Mat3::Identity();  // [IV] (Eq. III-12): math::make_C_MI(-GHA); r_M = C_MI r_I
   Vec3 u_sun_M = Vec3::UnitX();  // Eq. VII-33: RA GHA - GHAS, declination DECS
   Vec3 u_sun_I = Vec3::UnitX();  // C_MI^T u_sun_M: longitude -GHAS, latitude DECS at t = 0
+  double greenwich_ra_rad = 0.0;  // GHA: the right ascension of Greenwich at t = 0 (RASGM there)
 };
 
 // Eqs. VII-31 to VII-33: the M-frame rotation and the Sun's unit vector in M and I.

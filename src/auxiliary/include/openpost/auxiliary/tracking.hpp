@@ -38,6 +38,7 @@ struct StationSite {
   Vec3 r_E_m = Vec3::Zero();     // Eq. VII-14, on the ellipsoid (exact geodetic)
   Mat3 C_TE = Mat3::Identity();  // planet-fixed to the station's North-East-Down frame T
   double elevation_mask_rad = 0.0;
+  double height_m = 0.0;  // the station's height above the ellipsoid (TRKHTi)
 };
 
 // T is the topocentric frame of the geodetic vertical: x North, y East, z down the normal.

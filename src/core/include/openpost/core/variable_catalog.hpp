@@ -9,6 +9,7 @@
 
 #include "openpost/core/array_concat.hpp"
 #include "openpost/core/catalog/auxiliary_variables.hpp"
+#include "openpost/core/catalog/frame_variables.hpp"
 #include "openpost/core/catalog/heating_variables.hpp"
 #include "openpost/core/catalog/propulsion_variables.hpp"
 #include "openpost/core/catalog/steering_variables.hpp"
@@ -29,6 +30,7 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
     {"GCRAD", D::length, "position", "geocentric radius, distance from the planet's centre", ComputedAt::state},
     {"RS", D::length, "position", "radius of the oblate surface below the vehicle", ComputedAt::state},
     {"ALTITO", D::length, "position", "altitude above the oblate surface (geodetic height)", ComputedAt::state},
+    {"HT", D::length, "position", "geopotential altitude, R_A h / (R_A + h) with R_A = (RE + RP)/2 and h = ALTITO (Eq. IV-6)", ComputedAt::state},
     {"GDLAT", D::angle, "position", "geodetic latitude", ComputedAt::state},
     {"GCLAT", D::angle, "position", "geocentric latitude", ComputedAt::state},
     {"LONG", D::angle, "position", "planet-relative longitude, positive East", ComputedAt::state},
@@ -49,15 +51,25 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
     {"UR", D::speed, "velocity", "planet-relative velocity, North component (G frame)", ComputedAt::state},
     {"VR", D::speed, "velocity", "planet-relative velocity, East component (G frame)", ComputedAt::state},
     {"WR", D::speed, "velocity", "planet-relative velocity, down component (G frame)", ComputedAt::state},
+    {"U", D::speed, "velocity", "inertial velocity, North component (G frame): [IG] V_I", ComputedAt::state},
+    {"V", D::speed, "velocity", "inertial velocity, East component (G frame)", ComputedAt::state},
+    {"W", D::speed, "velocity", "inertial velocity, down component (G frame)", ComputedAt::state},
     {"VAXI", D::speed, "velocity", "atmosphere-relative velocity in the inertial frame, X component", ComputedAt::state},
     {"VAYI", D::speed, "velocity", "atmosphere-relative velocity in the inertial frame, Y component", ComputedAt::state},
     {"VAZI", D::speed, "velocity", "atmosphere-relative velocity in the inertial frame, Z component", ComputedAt::state},
+    {"UA", D::speed, "velocity", "atmosphere-relative velocity, North component (G frame): V_RG minus the wind", ComputedAt::state},
+    {"VA", D::speed, "velocity", "atmosphere-relative velocity, East component (G frame)", ComputedAt::state},
+    {"WA", D::speed, "velocity", "atmosphere-relative velocity, down component (G frame)", ComputedAt::state},
     {"VELA", D::speed, "velocity", "magnitude of the atmosphere-relative velocity (airspeed)", ComputedAt::state},
     {"GAMMAA", D::angle, "velocity", "atmosphere-relative flight-path angle, positive up", ComputedAt::state},
     {"AZVELA", D::angle, "velocity", "azimuth of the atmosphere-relative velocity, clockwise from North", ComputedAt::state},
     {"WXI", D::speed, "velocity", "wind velocity in the inertial frame, X component", ComputedAt::state},
     {"WYI", D::speed, "velocity", "wind velocity in the inertial frame, Y component", ComputedAt::state},
     {"WZI", D::speed, "velocity", "wind velocity in the inertial frame, Z component", ComputedAt::state},
+    {"AZWT", D::angle, "velocity", "wind azimuth: where the horizontal wind blows to, clockwise from North, AZW + AZWB of Eq. IV-16 in [0, 360) deg; 0 in a calm", ComputedAt::state},
+    {"UB", D::speed, "velocity", "atmosphere-relative velocity in the body frame, x component: [IB] V_A", ComputedAt::forces},
+    {"VB", D::speed, "velocity", "atmosphere-relative velocity in the body frame, y component", ComputedAt::forces},
+    {"WB", D::speed, "velocity", "atmosphere-relative velocity in the body frame, z component", ComputedAt::forces},
     // air data
     {"PRES", D::pressure, "air data", "atmospheric pressure", ComputedAt::state},
     {"DENS", D::density, "air data", "atmospheric density, times the scale factor ATMSCL", ComputedAt::state},
@@ -88,6 +100,8 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
     {"GYI", D::acceleration, "forces", "gravitational acceleration in the inertial frame, Y component", ComputedAt::forces},
     {"GZI", D::acceleration, "forces", "gravitational acceleration in the inertial frame, Z component", ComputedAt::forces},
     {"ASM", D::acceleration, "forces", "magnitude of the sensed (non-gravitational) acceleration", ComputedAt::forces},
+    {"AHORIZ", D::acceleration, "forces", "horizontal sensed acceleration: the magnitude of ASM's part normal to the geocentric radius, >= 0; AHORIZ^2 + AVERT^2 = ASM^2", ComputedAt::forces},
+    {"AVERT", D::acceleration, "forces", "vertical sensed acceleration: ASM's component along the geocentric radius, positive up", ComputedAt::forces},
     {"ASXI", D::acceleration, "forces", "sensed acceleration in the inertial frame, X component", ComputedAt::forces},
     {"ASYI", D::acceleration, "forces", "sensed acceleration in the inertial frame, Y component", ComputedAt::forces},
     {"ASZI", D::acceleration, "forces", "sensed acceleration in the inertial frame, Z component", ComputedAt::forces},
@@ -150,7 +164,7 @@ inline constexpr std::array kBaseVariables = std::to_array<VariableInfo>({
 // The whole dictionary: the base rows above, then each vehicle model's own and the auxiliary
 // calculations' (catalog/*.hpp).
 inline constexpr auto kVariables =
-    concat_arrays(kBaseVariables, kPropulsionVariables, kSteeringVariables, kHeatingVariables,
+    concat_arrays(kBaseVariables, kPropulsionVariables, kSteeringVariables, kFrameVariables, kHeatingVariables,
                   kTrimVariables, kAuxiliaryVariables);
 
 // Other spellings of a name: POST's own symbol where DECK.md's binding vocabulary differs.
@@ -161,5 +175,6 @@ struct VariableAlias {
 inline constexpr std::array kVariableAliases = std::to_array<VariableAlias>({
     {"ATEM", "TEMP"},
     {"WPRP", "WPROP"},
+    {"DV", "DVIMP"},
 });
 }  // namespace openpost::catalog

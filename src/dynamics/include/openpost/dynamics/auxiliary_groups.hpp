@@ -18,17 +18,18 @@ struct AuxiliaryGroups {
   bool target = false;    // the target vehicle's conic, position and relative state (Eq. VII-37)
   bool attitude_rates = false;  // the attitude angles' rates, and the body rates of angular steering (VII-11 to VII-13)
   bool velocity_margin = false;  // DVMAR DVREQ DVEXC (Eqs. VII-29, VII-30), from the forces' ISPV
+  bool frames = false;  // the "frames" category: [IG] [IL] [IP] [GA] [LB] [RB] element by element (Eqs. III-2 to III-11)
 
   [[nodiscard]] static constexpr AuxiliaryGroups all() {
-    return {true, true, true, true, true, true, true, true, true, true, true, true, true};
+    return {true, true, true, true, true, true, true, true, true, true, true, true, true, true};
   }
   // What every printed row and event computes, whatever the deck reads: the cheap groups.
   [[nodiscard]] static constexpr AuxiliaryGroups every_row() {
-    return {true, true, true, true, true, true, false, false, false, false, false, false, true};
+    return {true, true, true, true, true, true, false, false, false, false, false, false, true, false};
   }
   [[nodiscard]] constexpr bool any() const {
     return position || heading || orbit || apsides || range || attitude || geodesic || tracking || impact || sun ||
-           target || attitude_rates || velocity_margin;
+           target || attitude_rates || velocity_margin || frames;
   }
   constexpr AuxiliaryGroups& operator|=(const AuxiliaryGroups& other) {
     position = position || other.position;
@@ -44,6 +45,7 @@ struct AuxiliaryGroups {
     target = target || other.target;
     attitude_rates = attitude_rates || other.attitude_rates;
     velocity_margin = velocity_margin || other.velocity_margin;
+    frames = frames || other.frames;
     return *this;
   }
 };

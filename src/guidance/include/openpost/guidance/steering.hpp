@@ -3,7 +3,8 @@
 // vehicle's attitude.
 //   Angular steering: one of three angle triplets, each angle by its own law (separate channel
 //     steering; the triplets are not mixed): the aerodynamic angles (alpha, beta, bank; Eq.
-//     III-9), the inertial Euler angles from the launch frame L (roll, yaw, pitch; Eq. III-5) or
+//     III-9), the inertial aerodynamic angles (the same about the inertial velocity, Fig. III-8),
+//     the inertial Euler angles from the launch frame L (roll, yaw, pitch; Eq. III-5) or
 //     the relative Euler angles from the geographic frame G (yaw, pitch, roll; Eq. III-7).
 //   Rate steering: body rates from polynomials drive the launch-to-body quaternion (Eq. V-40),
 //     which the equations of motion integrate (state_layout.hpp).
@@ -19,10 +20,10 @@
 
 namespace openpost::guidance {
 
-enum class AngleSet { aerodynamic, inertial_euler, relative_euler };
+enum class AngleSet { aerodynamic, inertial_euler, relative_euler, inertial_aerodynamic };
 
-// The channels in the order of each set's name: aerodynamic (alpha, beta, bank), inertial Euler
-// (roll, yaw, pitch), relative Euler (yaw, pitch, roll).
+// The channels in the order of each set's name: aerodynamic and inertial aerodynamic (alpha, beta,
+// bank), inertial Euler (roll, yaw, pitch), relative Euler (yaw, pitch, roll).
 // An angle with its cosine and sine.
 struct KnownAngle {
   double rad = 0.0;
@@ -44,7 +45,7 @@ struct AngularSteering {
 void remember_constant_angles(AngularSteering& steering);
 
 // The output variables of a set's angles, in its order (ALPHA BETA BNKANG; ROLI YAWI PITI;
-// YAWR PITR ROLR).
+// YAWR PITR ROLR; ALPHAI BETAI BNKANI).
 [[nodiscard]] std::array<VariableId, 3> angle_variables(AngleSet set);
 
 // Rate steering: the body rates (omega_x, omega_y, omega_z) of the body relative to the inertial
@@ -66,13 +67,15 @@ struct ReferenceFrames {
   Mat3 C_LI;  // inertial to launch, [IL] (Eq. III-2), fixed at event 1
   Mat3 C_GI;  // inertial to geographic, [IG] (Eq. III-6)
   Mat3 C_AG;  // geographic to atmosphere-relative velocity system, [GA] (Eq. III-8)
+  Mat3 C_AG_inertial = Mat3::Identity();  // [GA] of the inertial velocity (Eq. III-8 with GAMMAI, AZVELI)
 };
 
 // The three commanded angles of angular steering at `values` (rad), in channel order.
 [[nodiscard]] std::array<double, 3> commanded_angles(const AngularSteering& steering, const VariableValues& values);
 
 // The body axes those angles put relative to the inertial frame, C_BI = [IB]:
-// [AB][GA][IG] (Eqs. III-9, III-8, III-6), [LB][IL] (Eqs. III-5, III-2) or [GB][IG] (Eqs. III-7,
+// [AB][GA][IG] (Eqs. III-9, III-8, III-6; [GA] of the inertial velocity for the inertial
+// aerodynamic angles), [LB][IL] (Eqs. III-5, III-2) or [GB][IG] (Eqs. III-7,
 // III-6).
 [[nodiscard]] Mat3 attitude_C_BI(AngleSet set, const std::array<double, 3>& angles, const ReferenceFrames& frames);
 

@@ -196,6 +196,9 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     real_input("ALPHA", D::angle).defaults("0.0").about("attitude", "angle of attack (constant in the phase)"),
     real_input("BETA", D::angle).defaults("0.0").about("attitude", "sideslip angle (constant in the phase)"),
     real_input("BNKANG", D::angle).defaults("0.0").about("attitude", "bank angle (constant in the phase)"),
+    real_input("ALPHAI", D::angle).defaults("0.0").about("attitude", "STEER = 'AEROI': inertial angle of attack, about the inertial velocity (constant in the phase; the ALP channel's c0)"),
+    real_input("BETAI", D::angle).defaults("0.0").about("attitude", "STEER = 'AEROI': inertial sideslip angle (constant in the phase; the BET channel's c0)"),
+    real_input("BNKANI", D::angle).defaults("0.0").about("attitude", "STEER = 'AEROI': inertial bank angle (constant in the phase; the BNK channel's c0)"),
     // ---- $GENDAT: integration and output ------------------------------------------------------
     typed_input("INTEG", V::choice).one_of(kIntegrators).defaults("'RK4'")
         .about("integration", "integrator: Runge-Kutta 4, Shanks 8th order (12 stages), variable-step variable-order Adams (CVODE), Laplace's two-body f and g (Eqs. VI-27 to VI-31) or Encke's method (VI-32 to VI-34); docs/integrators.md"),

@@ -23,4 +23,10 @@ inline constexpr double kWrapToZeroRad = 0x1p-44;  // 64 ulp(2 pi): 2 pi is in [
   return kTwoPi - w < kWrapToZeroRad ? 0.0 : w;
 }
 
+// x in (-pi, pi]: wrap_two_pi(x), less 2 pi above pi; NaN stays NaN.
+[[nodiscard]] inline double wrap_pi(double x) {
+  const double w = wrap_two_pi(x);
+  return w > std::numbers::pi ? w - kTwoPi : w;
+}
+
 }  // namespace openpost::math

@@ -105,9 +105,14 @@ struct PhaseTransition {
   MassEvent mass;
 };
 
-// The launch frame [IL] (Eq. III-2): at the geodetic latitude and longitude of the initial
-// position unless given (LATL, LONL), with azimuth AZL.
+// What kind of latitude the launch frame's is (LATLTP): x_L along the ellipsoid's normal at a
+// geodetic latitude, or along the geocentric radius at a geocentric one (manual p. III-3).
+enum class LaunchLatitude { geodetic, geocentric };
+
+// The launch frame [IL] (Eq. III-2): at the latitude (of `latitude_kind`) and longitude of the
+// initial position unless given (LATL, LONL), with azimuth AZL.
 struct LaunchFrameSettings {
+  LaunchLatitude latitude_kind = LaunchLatitude::geodetic;
   std::optional<double> latitude_rad;
   std::optional<double> longitude_rad;
   double azimuth_rad = 0.0;

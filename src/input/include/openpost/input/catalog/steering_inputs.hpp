@@ -3,7 +3,8 @@
 // docs/steering.md says how they combine. The channel inputs come in six sets, one per angle:
 // ALP BET BNK (the aerodynamic angles) and ROL YAW PIT (the inertial or relative Euler angles,
 // as STEER selects). ALPHA, BETA and BNKANG (input_catalog.hpp) are the constant terms of the
-// aerodynamic channels too.
+// aerodynamic channels too; ALPHAI, BETAI and BNKANI those of the same channels when they steer the
+// inertial aerodynamic angles (STEER = 'AEROI').
 
 #include <array>
 #include <string_view>
@@ -12,14 +13,17 @@
 
 namespace openpost::input::catalog {
 
-inline constexpr std::array<std::string_view, 4> kSteeringOptions = {"AERO", "INERTIAL", "RELATIVE", "RATES"};
+inline constexpr std::array<std::string_view, 5> kSteeringOptions = {"AERO", "INERTIAL", "RELATIVE", "RATES", "AEROI"};
+inline constexpr std::array<std::string_view, 2> kLaunchLatitudeKinds = {"GEODETIC", "GEOCENTRIC"};
 inline constexpr std::array<std::string_view, 4> kChannelLaws = {"POLY", "TABLE", "LINEAR", "FEEDBACK"};
 
 inline constexpr auto kSteeringInputs = std::to_array<InputSpec>({
     typed_input("STEER", V::choice).one_of(kSteeringOptions).defaults("'AERO'")
-        .about("steering", "what steers: the aerodynamic angles, the inertial Euler angles (from the launch frame), the relative Euler angles (from the geographic frame), or body rates (OpenPOST name)"),
+        .about("steering", "what steers: the aerodynamic angles, the inertial Euler angles (from the launch frame), the relative Euler angles (from the geographic frame), body rates, or (AEROI) the inertial aerodynamic angles, about the inertial velocity, by the ALP BET BNK channels (OpenPOST name)"),
     real_input("LATL", D::angle).within(-90.0 * kDeg, 90.0 * kDeg).at(S::first_event)
-        .about("steering", "geodetic latitude of the launch frame L (default: the vehicle's at event 1)"),
+        .about("steering", "latitude of the launch frame L, geodetic or geocentric as LATLTP says (default: the vehicle's at event 1, of that kind)"),
+    typed_input("LATLTP", V::choice).one_of(kLaunchLatitudeKinds).defaults("'GEODETIC'").at(S::first_event)
+        .about("steering", "what LATL is: GEODETIC puts x_L along the ellipsoid's normal (the local vertical), GEOCENTRIC along the geocentric radius of the launch point (manual p. III-3) (OpenPOST input)"),
     real_input("LONL", D::angle).at(S::first_event)
         .about("steering", "longitude of the launch frame L at event 1 (default: the vehicle's)"),
     real_input("AZL", D::angle).at(S::first_event).defaults("0.0")
