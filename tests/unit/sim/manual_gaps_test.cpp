@@ -109,6 +109,25 @@ TEST(InertialAerodynamicAngles, EqualTheAerodynamicAnglesWithoutRotationOrWind) 
   EXPECT_NEAR(at_event(r, 1, "BNKANI"), at_event(r, 1, "BNKANG"), 1e-12);
 }
 
+TEST(InertialAerodynamicAngles, ASwitchToThemCarriesTheAttitude) {
+  // Relative-wind steering to t = 10 s, then STEER = 'AEROI' with no constant: the carried
+  // constants are ALPHAI BETAI BNKANI at the event, so [IB] does not jump and the angles hold.
+  const FlightResult r = fly_text("$GENDAT" + gaps_coast("0.0041780741", "3") +
+                                  "ALPHA = 20.0, BETA = 3.0, BNKANG = -40.0, PRNT = 'ALPHAI', $END\n" + kGapsEvent2 +
+                                  "$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 20.0 $END\n");
+  ASSERT_EQ(r.end, FlightEnd::final_event) << r.reason;
+  const FlightResult switched = fly_text("$GENDAT" + gaps_coast("0.0041780741", "3") +
+                                         "ALPHA = 20.0, BETA = 3.0, BNKANG = -40.0, $END\n"
+                                         "$GENDAT EVENT = 2, CRITR = 'TIME', VALUE = 10.0, STEER = 'AEROI' $END\n"
+                                         "$GENDAT EVENT = 3, CRITR = 'TIME', VALUE = 20.0 $END\n");
+  ASSERT_EQ(switched.end, FlightEnd::final_event) << switched.reason;
+  EXPECT_GT(std::abs(at_event(r, 1, "ALPHAI") - 20.0 * kDegree), 1e-4);  // not the relative angle
+  for (const char* name : {"ALPHAI", "BETAI", "BNKANI"}) {
+    EXPECT_NEAR(at_event(switched, 1, name), at_event(r, 1, name), 1e-13) << name;
+    EXPECT_NEAR(at_event(switched, 2, name), at_event(r, 1, name), 1e-13) << name;
+  }
+}
+
 TEST(InertialAerodynamicAngles, AConstantNotSteeredIsADeckError) {
   const std::optional<Diagnostic> error = test::deck_error(
       test::read_test_deck("$GENDAT" + kGapsCoast + "STEER = 'AERO', ALPHAI = 3.0, $END\n" + kGapsEvent2));
