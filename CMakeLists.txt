@@ -57,15 +57,17 @@ include(cmake/LinkTimeOptimization.cmake)
 include(cmake/Domains.cmake)
 
 add_subdirectory(src)
-if(OPENPOST_PYTHON)
-  add_subdirectory(python)
-endif()
 
 if(OPENPOST_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)
   add_subdirectory(tests)
+endif()
+
+# After enable_testing(): the package's pytest files are tests of the suite.
+if(OPENPOST_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(OPENPOST_BUILD_BENCH)

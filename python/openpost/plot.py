@@ -274,6 +274,15 @@ def figures(source: Source, names: list[str] | None = None) -> dict[str, Figure]
     return drawn
 
 
+TRAJECTORY_FIGURES = ("altitude", "speed", "flight_path_angle", "dynamic_pressure", "mach", "acceleration", "heat_rate",
+                      "altitude_speed", "ground_track")
+
+
+def trajectory(source: Source) -> dict[str, Figure]:
+    """The trajectory's figures (time histories, altitude against speed, ground track) its prints allow."""
+    return figures(source, list(TRAJECTORY_FIGURES))
+
+
 def write_all(source: Source, outdir: Path | str | None = None, names: list[str] | None = None,
               formats: tuple[str, ...] = ("png", "svg"), dpi: int = 100) -> list[Path]:
     """Write every figure the run allows as NAME.png and NAME.svg into `outdir` (default <OUTDIR>/plots)."""

@@ -145,3 +145,12 @@ def test_ground_track_across_the_date_line() -> None:
     assert np.asarray(track.get_xdata()) == pytest.approx([170.0, 179.0, 181.0, 190.0])
     assert np.asarray(events.get_xdata()) == pytest.approx([170.0, 190.0])
     assert [t.get_text() for t in ax.texts] == ["event 1", "event 2"]
+
+
+def test_trajectory_gives_the_figures_its_prints_allow(entry_dir: Path) -> None:
+    drawn = plot.trajectory(load(entry_dir))
+    # shuttle_entry prints altitude, speeds, GAMMAR, DYNP, MACH, HEATRT, latitude and longitude,
+    # but no acceleration
+    assert set(drawn) == {"altitude", "speed", "flight_path_angle", "dynamic_pressure", "mach", "heat_rate",
+                          "altitude_speed", "ground_track"}
+    assert all(isinstance(f, Figure) for f in drawn.values())

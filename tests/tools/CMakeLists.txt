@@ -47,8 +47,18 @@ openpost_output_file_test(run_example_trajectory ${run_dir}/example/trajectory.c
   "^TIME\\[s\\],ALTITO\\[ft\\],GDLAT\\[deg\\],LONG\\[deg\\],VELR\\[ft/s\\],DYNP\\[lbf/ft\\^2\\],MACH,EVENT\n0,.*,1\n0.1,.*\n30,16284.44[0-9]*,.*,100\n$")
 openpost_output_file_test(run_example_summary ${run_dir}/example/summary.json
   "\"status\": \"done\",\n  \"reason\": \"final event 100 at t = 30 s\"")
+# The Python package's tools on that run's folder (docs/plots.md): the files they write, inside it
+# (the next run into the folder replaces them with the rest).
+openpost_cli_test(plot_example 0 "example/plots/altitude.png\n.*example/plots/mach.svg" plot ${run_dir}/example)
+openpost_cli_test(report_example 0 "example/report.html" report ${run_dir}/example)
+openpost_cli_test(export_example_kml 0 "example/trajectory.kml" export ${run_dir}/example --kml)
+openpost_cli_test(export_example_czml 0 "example.czml" export ${run_dir}/example --czml -o ${run_dir}/example.czml)
+openpost_cli_test(export_needs_a_format 1 "give --kml or --czml" export ${run_dir}/example)
+openpost_cli_test(plot_missing_folder 2 "no such folder" plot ${run_dir}/nowhere)
 set_tests_properties(app.run_example PROPERTIES FIXTURES_SETUP run_example)
-set_tests_properties(app.run_example_trajectory app.run_example_summary PROPERTIES FIXTURES_REQUIRED run_example)
+set_tests_properties(app.run_example_trajectory app.run_example_summary app.plot_example app.report_example
+                     app.export_example_kml app.export_example_czml app.export_needs_a_format
+                     PROPERTIES FIXTURES_REQUIRED run_example)
 # The vehicle examples run from the command line to their final event (their physics is checked
 # in tests/unit/sim/examples_test.cpp).
 openpost_cli_test(run_example_delta3_ascent 0 "final event 7 at t = 1343.8" run
