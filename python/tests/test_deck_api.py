@@ -1,13 +1,13 @@
 """The Python API of decks (python/openpost/deck.py) against closed forms and the command line.
 
-Run by ctest (python.*) with PYTHONPATH at the build tree's package and OPENPOST_EXE the program;
+Run by ctest (python.*) with PYTHONPATH at the build tree's package and OPENPOST_EXE the program
+(conftest.py's openpost_exe);
 by hand: PYTHONPATH=build/release/python /usr/bin/python3 -m pytest python/tests.
 """
 
 from __future__ import annotations
 
 import math
-import os
 import subprocess
 import threading
 from pathlib import Path
@@ -21,7 +21,6 @@ import openpost
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
 BAD_DECKS = ROOT / "tests" / "decks" / "bad"
-EXE = Path(os.environ.get("OPENPOST_EXE", ROOT / "build" / "release" / "src" / "app" / "openpost"))
 
 MU = 3.986004418e14  # m^3/s^2, as the decks below give it
 RE = 6378137.0  # m
@@ -139,15 +138,11 @@ def test_check_finds_what_openpost_check_finds():
     assert checked > 10
 
 
-def test_the_api_flies_what_the_command_line_flies(tmp_path):
-    if not EXE.exists():
-        if os.environ.get("CI"):
-            pytest.fail(f"{EXE} is missing")
-        pytest.skip(f"SKIPPED LOUDLY: {EXE} is missing (build it, or set OPENPOST_EXE)")
+def test_the_api_flies_what_the_command_line_flies(openpost_exe, tmp_path):
     deck_path = EXAMPLES / "shuttle_entry.deck"
     out = tmp_path / "cli"
-    subprocess.run([str(EXE), "run", str(deck_path), "-o", str(out)], check=True, capture_output=True)
-    cli = pd.read_csv(out / "trajectory.csv")
+    subprocess.run([str(openpost_exe), "run", str(deck_path), "-o", str(out)], check=True, capture_output=True)
+    cli = pd.read_csv(out / "trajectory.csv", float_precision="round_trip")
     api = openpost.Deck.load(deck_path).run().trajectory
     assert len(api) == len(cli)
     for header in cli.columns:
@@ -199,13 +194,9 @@ def monte_deck() -> openpost.Deck:
     return openpost.Deck.load(EXAMPLES / "ballistic_dispersion.deck").set("NSAMP", 24)
 
 
-def test_monte_carlo_matches_the_command_line(tmp_path):
-    if not EXE.exists():
-        if os.environ.get("CI"):
-            pytest.fail(f"{EXE} is missing")
-        pytest.skip(f"SKIPPED LOUDLY: {EXE} is missing (build it, or set OPENPOST_EXE)")
+def test_monte_carlo_matches_the_command_line(openpost_exe, tmp_path):
     out = tmp_path / "cli"
-    subprocess.run([str(EXE), "run", str(EXAMPLES / "ballistic_dispersion.deck"), "--set", "NSAMP=24", "-o", str(out),
+    subprocess.run([str(openpost_exe), "run", str(EXAMPLES / "ballistic_dispersion.deck"), "--set", "NSAMP=24", "-o", str(out),
                     "-j", "1"], check=True, capture_output=True)
     result = monte_deck().monte_carlo(threads=2, out_dir=tmp_path / "api")
     assert len(result.samples) == 24
