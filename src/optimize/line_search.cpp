@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -185,6 +186,118 @@ LineSearchResult minimize_along_line(const LineFunction& f, double value_at_0, d
   }
   s.cut_until_lower(std::min(x0, x1));
   return s.finish();
+}
+
+LineSearchResult bracket_minimum_along_line(const LineFunction& f, double value_at_0, double slope_at_0,
+                                            double first_step, double max_step, const BracketingSettings& settings) {
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, double>> samples{{0.0, value_at_0}};
+  LineSearchResult result;
+  // f at a step, infinite where it fails.
+  const auto sample = [&](double step) {
+    ++result.evaluations;
+    const std::optional<double> value = f(step);
+    if (!value || !std::isfinite(*value)) {
+      ++result.failures;
+      return kInfinity;
+    }
+    samples.emplace_back(step, *value);
+    return *value;
+  };
+  const auto lowest = [&] {
+    std::tie(result.step, result.value) = *std::ranges::min_element(samples, {}, &std::pair<double, double>::second);
+    return result;
+  };
+  const auto budget = [&] { return result.evaluations < settings.max_evaluations; };
+  const double shortest = max_step * 1e-15;
+
+  // A step below f(0), cut back from the first trial; each trial cut is an upper end.
+  double b = std::clamp(first_step, shortest, max_step);
+  double fb = sample(b);
+  double c = 0.0;
+  double fc = kInfinity;
+  bool bracketed = false;
+  while (!(fb < value_at_0)) {
+    c = b;
+    fc = fb;
+    bracketed = true;
+    double next = b / 4.0;
+    if (std::isfinite(fb)) {
+      const double curvature = fb - value_at_0 - slope_at_0 * b;  // a2 b^2 of the quadratic
+      const double m = curvature > 0.0 ? -slope_at_0 * b * b / (2.0 * curvature) : 0.5 * b;
+      next = std::clamp(m, settings.least_cut * b, 0.5 * b);
+    }
+    b = next;
+    if (b < shortest || !budget()) return lowest();
+    fb = sample(b);
+  }
+  double a = 0.0;
+  double fa = value_at_0;
+  // While f still falls, longer steps.
+  while (!bracketed) {
+    if (b >= max_step || !budget()) return lowest();
+    const double next = std::min(max_step, settings.growth * b);
+    const double fn = sample(next);
+    if (fn >= fb) {
+      c = next;
+      fc = fn;
+      bracketed = true;
+    } else {
+      a = b;
+      fa = fb;
+      b = next;
+      fb = fn;
+    }
+  }
+  // Narrow a < b < c, f(b) < f(a) and f(b) <= f(c) (Brent 1973, chapter 5).
+  constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
+  double d = 0.0;  // the last step from b
+  double e = 0.0;  // the one before
+  std::array<double, 2> widths{kInfinity, kInfinity};  // c - a one and two steps ago
+  while (budget() && c - a > settings.tolerance * b) {
+    const double gap = 0.25 * settings.tolerance * b;
+    bool parabolic = false;
+    // The parabola through the three is taken only while its steps shrink to less than half the
+    // step before last and the bracket has halved over the last two steps (a parabola through a
+    // steep wall's sample creeps along the other side); otherwise a golden section of the larger part.
+    const bool shrinking = c - a <= 0.5 * widths[1];
+    widths = {c - a, widths[0]};
+    if (std::abs(e) > gap && std::isfinite(fc) && (shrinking || !std::isfinite(widths[1]))) {
+      const double p = (b - a) * (b - a) * (fb - fc) - (b - c) * (b - c) * (fb - fa);
+      const double q = 2.0 * ((b - a) * (fb - fc) - (b - c) * (fb - fa));
+      const double step = q != 0.0 ? -p / q : std::numeric_limits<double>::infinity();
+      if (std::abs(step) < 0.5 * std::abs(e) && b + step > a + gap && b + step < c - gap) {
+        e = d;
+        d = step;
+        parabolic = true;
+      }
+    }
+    if (!parabolic) {
+      e = b >= 0.5 * (a + c) ? a - b : c - b;
+      d = kGolden * e;
+    }
+    if (std::abs(d) < gap) d = d > 0.0 ? gap : -gap;
+    const double u = b + d;
+    const double fu = sample(u);
+    if (fu < fb) {
+      if (u > b) {
+        a = b;
+        fa = fb;
+      } else {
+        c = b;
+        fc = fb;
+      }
+      b = u;
+      fb = fu;
+    } else if (u > b) {
+      c = u;
+      fc = fu;
+    } else {
+      a = u;
+      fa = fu;
+    }
+  }
+  return lowest();
 }
 
 }  // namespace openpost::optimize

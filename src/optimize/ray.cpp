@@ -16,7 +16,7 @@ Eigen::VectorXd as_vector(std::span<const double> x) {
 
 RayStep minimize_along_ray(const WeightedProblem& problem, const WeightedPoint& from, const Eigen::VectorXd& direction,
                            const PointFunction& f, double value_at_0, double slope_at_0, double first_step,
-                           double max_step) {
+                           double max_step, LineSearchKind kind) {
   const Scaling& scaling = problem.scaling();
   std::vector<std::pair<double, WeightedPoint>> points;
   RayStep step;
@@ -35,7 +35,9 @@ RayStep minimize_along_ray(const WeightedProblem& problem, const WeightedPoint& 
     if (value) points.emplace_back(gamma, std::move(p));
     return value;
   };
-  const LineSearchResult best = minimize_along_line(along, value_at_0, slope_at_0, first_step, max_step);
+  const LineSearchResult best =
+      kind == LineSearchKind::fits ? minimize_along_line(along, value_at_0, slope_at_0, first_step, max_step)
+                                   : bracket_minimum_along_line(along, value_at_0, slope_at_0, first_step, max_step);
   if (best.step <= 0.0) return step;
   const auto it = std::ranges::find(points, best.step, &std::pair<double, WeightedPoint>::first);
   step.point = std::move(it->second);

@@ -28,10 +28,15 @@ struct RayStep {
   std::optional<std::string> failure;  // the last such failure
 };
 
+// The one-dimensional minimization a ray uses (line_search.hpp): POST's sequence of fits (PGA,
+// TARGET), or the bracketing search (the penalty methods).
+enum class LineSearchKind { fits, bracketing };
+
 // From `from` along `direction`, the first trial at `first_step`, no step beyond `max_step`.
 [[nodiscard]] RayStep minimize_along_ray(const WeightedProblem& problem, const WeightedPoint& from,
                                          const Eigen::VectorXd& direction, const PointFunction& f, double value_at_0,
-                                         double slope_at_0, double first_step, double max_step);
+                                         double slope_at_0, double first_step, double max_step,
+                                         LineSearchKind kind = LineSearchKind::fits);
 
 // Whether every constraint is met at the weighted constraints g.
 [[nodiscard]] bool all_met(const Scaling& scaling, std::span<const double> constraints);

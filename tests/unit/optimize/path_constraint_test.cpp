@@ -76,17 +76,18 @@ TEST(PathConstraint, PeakInequalityForEveryMethodThatTakesInequalities) {
 // The integrated violation: QV = max(0, h - 400 km)^2, its integral INTG1 <= 0 within DEPTL =
 // 1 m^2 s. An overshoot dh spends 2 sqrt(2 dh / g) above the limit and gives an integral of
 // (16/15) dh^2 sqrt(2 dh / g): 1 m^2 s at dh = 1.3 m, 0.005 m/s of launch speed, the tolerance.
-// The integral has no slope at the limit (the apex only touches it), so the penalty method ends
-// there without the stationarity its convergence test asks (|grad P2| << |grad P|) and says so:
-// the constraint met, the answer the closed form's (docs/optimize.md, section 17).
+// The penalty is W INTG1^2, smooth through the limit: P2's minimum, where the cost's slope meets the
+// penalty's, overshoots by a little, the constraint met and the answer the closed form's; the
+// method converges there (docs/optimize.md, sections 6 and 17). Before, its line search stalled
+// without reaching P2's stationarity, and it said so.
 TEST(PathConstraint, IntegratedViolationForAPenaltyMethod) {
   const SearchResult r = search(launch_deck("STEEPEST", "$VARDEF NAME = 'QV', EXPR = 'max(0, ALTITO - 400000)^2' $END",
                                             "INTGV = 'QV',",
                                             "DEPVR = 'INTG1', DEPPH = 2, DEPVAL = 0.0, IDEPVR = -1, DEPTL = 1.0"),
                                 "STEEPEST");
+  ASSERT_TRUE(r.converged) << r.reason;
   EXPECT_NEAR(r.u[0], kBestSpeed, 0.005);
   EXPECT_LE(r.final_values.constraint_values[0], 1.0);
-  EXPECT_NE(r.reason.find("not stationary"), std::string::npos) << r.reason;
 }
 
 }  // namespace

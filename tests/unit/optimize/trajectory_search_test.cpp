@@ -136,7 +136,39 @@ $SEARCH MAXITR = 30, OPT = 'MAX', OPTVAR = 'ALTA', OPTPH = 2, WOPT = 1.0E-7,
 INSTANTIATE_TEST_SUITE_P(TrajectorySearch, Bounded,
                          testing::Values(SearchMethod::slsqp, SearchMethod::pga, SearchMethod::davidon), method_name);
 
-INSTANTIATE_TEST_SUITE_P(TrajectorySearch, Optimizing, testing::Values(SearchMethod::slsqp, SearchMethod::pga),
+INSTANTIATE_TEST_SUITE_P(TrajectorySearch, Optimizing,
+                         testing::Values(SearchMethod::slsqp, SearchMethod::pga, SearchMethod::steepest_descent,
+                                         SearchMethod::conjugate_gradient, SearchMethod::davidon),
+                         method_name);
+
+// examples/transfer_burn_search.deck as written (SLSQP) and under every other method. The
+// constraint, ALTA >= GEO within 1 m, is d ALTA / d dv ~ 6.1e4 s from the impulse: met, the impulse is
+// within 2e-5 m/s of Hohmann's; 0.01 m/s asked. Before issue 25 the penalty methods stalled near
+// 2430 m/s for every PENWT from 1 to 1e6 (docs/optimize.md, section 6).
+class TransferExample : public testing::TestWithParam<SearchMethod> {};
+
+TEST_P(TransferExample, EveryMethodFindsHohmannsFirstImpulse) {
+  std::string text = read_text("transfer_burn_search.deck");
+  const std::string as_written = "SRCHM = 'SLSQP'";
+  const std::size_t at = text.rfind(as_written);  // the $SEARCH group's, after the comments
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, as_written.size(), "SRCHM = '" + method_name(testing::TestParamInfo<SearchMethod>(GetParam(), 0)) + "'");
+  const input::Deck deck = read(text);
+  const TrajectoryModel model(deck, input::search_definition(deck));
+  ASSERT_EQ(search_method(model.definition().method), GetParam());
+  const SearchResult r = search(model, GetParam());
+  ASSERT_TRUE(r.converged) << r.reason;
+  EXPECT_NEAR(r.u[0], kDv1, 0.01);
+  EXPECT_NEAR(r.final_values.cost, kDv1, 0.01);
+  EXPECT_GE(r.final_values.constraint_values[0], kR2 - kRe - 1.0);
+  std::printf("transfer example, %s: %.6f m/s (%.1e from Hohmann's), %zu iterations, %zu trajectories\n",
+              method_name(testing::TestParamInfo<SearchMethod>(GetParam(), 0)).c_str(), r.u[0], r.u[0] - kDv1,
+              r.iterations, r.evaluations);
+}
+
+INSTANTIATE_TEST_SUITE_P(TrajectorySearch, TransferExample,
+                         testing::Values(SearchMethod::slsqp, SearchMethod::pga, SearchMethod::steepest_descent,
+                                         SearchMethod::conjugate_gradient, SearchMethod::davidon),
                          method_name);
 
 TEST(TrajectorySearch, PgaFindsHohmannsTransferAmongTwoImpulseTransfers) {

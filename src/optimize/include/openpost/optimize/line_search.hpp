@@ -39,4 +39,25 @@ struct LineSearchResult {
                                                    double first_step, double max_step,
                                                    const LineSearchSettings& settings = {});
 
+// The penalty methods' line search: a minimum of f bracketed, then refined. From the first trial,
+// a step lower than f(0) is sought by cutting (to the minimizer of the quadratic through f(0),
+// f'(0) and the trial, kept between a tenth and a half of it; a failed trial by 4); while f still
+// falls the step grows by 4 (to max_step at most); three steps a < b < c with f(b) below both
+// ends are then narrowed by Brent's safeguarded parabolic steps, or golden sections where a
+// parabola does not help, until c - a is within `tolerance` of b. A trial that fails is an
+// upper end of the bracket (f = infinity). The result is the lowest sample, so f(step) <= f(0).
+// Unlike minimize_along_line, whose fits stop where they agree, this one does not end short of
+// a minimum it has not bracketed: the steps of a function with a steep wall (P2 across a
+// constraint's bound) do not shrink by a constant factor from one search to the next.
+struct BracketingSettings {
+  double growth = 4.0;           // a trial lower than the last is followed by one this many times longer
+  double least_cut = 0.1;        // a trial not below f(0) is followed by one at least this fraction of it
+  double tolerance = 1e-2;       // relative width of the bracket at which its lowest step is taken
+  std::size_t max_evaluations = 60;
+};
+
+[[nodiscard]] LineSearchResult bracket_minimum_along_line(const LineFunction& f, double value_at_0,
+                                                          double slope_at_0, double first_step, double max_step,
+                                                          const BracketingSettings& settings = {});
+
 }  // namespace openpost::optimize
