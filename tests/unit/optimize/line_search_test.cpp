@@ -73,5 +73,46 @@ TEST(LineSearch, ADirectionThatIsNotDownhillGivesNoStep) {
   EXPECT_EQ(r.value, 0.0);
 }
 
+// The penalty methods' bracketing search (bracket_minimum_along_line).
+
+TEST(BracketingLineSearch, ASlopeDownToAWallEndsAtTheWall) {
+  // P2 of the transfer (docs/optimize.md, section 6): a straight line down to 0.01, then a wall
+  // 2.7e16 (x - 0.01)^2 steep, whose minimum is 5e-17 past it. From a first trial 1000 times
+  // beyond the wall and one 10 times short of it, the step ends within 1 % of 0.01, not short of
+  // it by a factor (POST's fits, trialled beyond the wall, stop at a tenth of the trial).
+  const LineFunction f = [](double x) -> std::optional<double> {
+    return -2.7 * x + (x > 0.01 ? 2.7e16 * (x - 0.01) * (x - 0.01) : 0.0);
+  };
+  for (const double first : {10.0, 1e-3}) {
+    const LineSearchResult r = bracket_minimum_along_line(f, 0.0, -2.7, first, 100.0);
+    EXPECT_NEAR(r.step, 0.01, 1e-4) << "from " << first;
+    EXPECT_LT(r.evaluations, 40U) << "from " << first;
+  }
+}
+
+TEST(BracketingLineSearch, ASmoothMinimumIsNarrowedByParabolas) {
+  // f = -x exp(-x), minimum at 1: Brent's parabolic steps narrow the bracket to 1 %.
+  const LineFunction f = [](double x) -> std::optional<double> { return -x * std::exp(-x); };
+  const LineSearchResult r = bracket_minimum_along_line(f, 0.0, -1.0, 0.2, 1e3);
+  EXPECT_NEAR(r.step, 1.0, 0.01);
+  EXPECT_LT(r.evaluations, 15U);
+}
+
+TEST(BracketingLineSearch, FailedTrialsAreUpperEndsAndTheLimitHolds) {
+  // f fails beyond 3 (a trajectory that aborts); the minimum, at 2, is bracketed below the
+  // failures. With the limit at 1.5 the step is the limit.
+  const LineFunction f = [](double x) -> std::optional<double> {
+    if (x > 3.0) return std::nullopt;
+    return (x - 2.0) * (x - 2.0);
+  };
+  const LineSearchResult r = bracket_minimum_along_line(f, 4.0, -4.0, 10.0, 100.0);
+  EXPECT_NEAR(r.step, 2.0, 0.02);
+  EXPECT_GT(r.failures, 0U);
+  EXPECT_DOUBLE_EQ(bracket_minimum_along_line(f, 4.0, -4.0, 0.5, 1.5).step, 1.5);
+  // Not downhill at all: no step.
+  const LineFunction rising = [](double x) -> std::optional<double> { return x; };
+  EXPECT_EQ(bracket_minimum_along_line(rising, 0.0, -1.0, 1.0, 1e3).step, 0.0);
+}
+
 }  // namespace
 }  // namespace openpost::optimize

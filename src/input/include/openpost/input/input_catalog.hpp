@@ -231,7 +231,7 @@ inline constexpr auto kBaseInputs = std::to_array<InputSpec>({
     real_input("OPTSTP").in(G::search).at(S::group).above(0.0).defaults("0.1")
         .about("search", "length of a first optimization trial, scaled variables (0.1: 10 % under percentage scaling; OpenPOST name)"),
     real_input("PENWT").in(G::search).at(S::group).above(0.0).defaults("1.0")
-        .about("search", "penalty weight W of P2 = P + W e'e, STEEPEST, CONJGRAD, DAVIDON (Eq. VIII-50; OpenPOST name)"),
+        .about("search", "first penalty weight W of P2 = P + W e'e, raised until the constraints are met, STEEPEST, CONJGRAD, DAVIDON (Eq. VIII-50; OpenPOST name)"),
     typed_input("DIFFS", V::choice).in(G::search).at(S::group).one_of(kDifferenceSchemes).defaults("'FORWARD'")
         .about("search", "sensitivities by forward or central differences (OpenPOST name)"),
     typed_input("INDVR", V::search_variable).in(G::search).at(S::group).array(kMaxSearchVariables)

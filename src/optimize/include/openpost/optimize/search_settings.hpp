@@ -28,7 +28,9 @@ struct SearchSettings {
   // direction without second-order information (PGA's first and every reset direction; steepest
   // descent and conjugate gradients every time). Under percentage scaling 0.1 is a 10 % change.
   double optimization_step = 0.1;
-  // PENWT: the weight W of the penalty function P2 = P + W e'e (Eq. VIII-50), e in tolerances.
+  // PENWT: the first weight W of the penalty function P2 = P + W e'e (Eq. VIII-50), e in
+  // tolerances; the penalty methods lower it at an infeasible start and raise it until P2's
+  // minimum meets the constraints (penalty.hpp).
   double penalty_weight = 1.0;
   // The threads the perturbed trajectories of a sensitivity run on (openpost run --threads);
   // 0: one per core. The result does not depend on it.
