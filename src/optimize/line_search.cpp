@@ -190,7 +190,7 @@ LineSearchResult minimize_along_line(const LineFunction& f, double value_at_0, d
 
 LineSearchResult bracket_minimum_along_line(const LineFunction& f, double value_at_0, double slope_at_0,
                                             double first_step, double max_step, const BracketingSettings& settings) {
-  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  const double infinite = std::numeric_limits<double>::infinity();  // a failed trial's f
   std::vector<std::pair<double, double>> samples{{0.0, value_at_0}};
   LineSearchResult result;
   // f at a step, infinite where it fails.
@@ -199,7 +199,7 @@ LineSearchResult bracket_minimum_along_line(const LineFunction& f, double value_
     const std::optional<double> value = f(step);
     if (!value || !std::isfinite(*value)) {
       ++result.failures;
-      return kInfinity;
+      return infinite;
     }
     samples.emplace_back(step, *value);
     return *value;
@@ -215,7 +215,7 @@ LineSearchResult bracket_minimum_along_line(const LineFunction& f, double value_
   double b = std::clamp(first_step, shortest, max_step);
   double fb = sample(b);
   double c = 0.0;
-  double fc = kInfinity;
+  double fc = infinite;
   bool bracketed = false;
   while (!(fb < value_at_0)) {
     c = b;
@@ -253,7 +253,7 @@ LineSearchResult bracket_minimum_along_line(const LineFunction& f, double value_
   constexpr double kGolden = 0.3819660112501051;  // (3 - sqrt 5) / 2
   double d = 0.0;  // the last step from b
   double e = 0.0;  // the one before
-  std::array<double, 2> widths{kInfinity, kInfinity};  // c - a one and two steps ago
+  std::array<double, 2> widths{infinite, infinite};  // c - a one and two steps ago
   while (budget() && c - a > settings.tolerance * b) {
     const double gap = 0.25 * settings.tolerance * b;
     bool parabolic = false;
