@@ -2,6 +2,8 @@
 
 #include <omp.h>
 
+#include "openpost/core/thread_team.hpp"
+
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -32,7 +34,7 @@ bool run_samples(const input::Deck& nominal, const input::MonteDefinition& defin
   for (std::size_t i = options.rank; i < definition.sample_count(); i += options.ranks)
     if (!options.already_done || !options.already_done(i)) samples.push_back(i);
   const auto count = static_cast<std::int64_t>(samples.size());
-  const int team = options.threads > 0 ? static_cast<int>(options.threads) : omp_get_num_procs();
+  const int team = thread_team(options.threads, samples.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
   for (std::int64_t k = 0; k < count; ++k) {
     if (options.stop.stop_requested()) continue;

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <omp.h>
 
+#include "openpost/core/thread_team.hpp"
+
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -90,7 +92,7 @@ std::vector<WeightedPoint> WeightedProblem::perturbed(const WeightedPoint& at, s
                                                      std::size_t threads) const {
   std::vector<WeightedPoint> points(steps.size());
   const auto count = static_cast<std::int64_t>(steps.size());
-  const int team = threads > 0 ? static_cast<int>(threads) : omp_get_num_procs();
+  const int team = thread_team(threads, steps.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(team)
   for (std::int64_t k = 0; k < count; ++k) {
     const Perturbation& step = steps[static_cast<std::size_t>(k)];
