@@ -93,7 +93,7 @@ PYBIND11_MODULE(_openpost, module) {
              for (const auto& element : h.get(name, event)) out.append(to_python(element));
              return out;
            })
-      .def("is_real", &DeckSession::is_real)
+      .def("is_array", &DeckSession::is_array)
       .def("fly",
            [](const DeckSession& h) {
              openpost::app::TrajectoryRows rows;

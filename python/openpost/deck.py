@@ -143,8 +143,7 @@ class Deck:
             if not 1 <= index <= max(len(elements), 1):
                 raise IndexError(f"{name}({index}): the deck sets {len(elements)} element(s)")
             return elements[index - 1] if elements else None
-        spec = next((i for i in _openpost.inputs() if i["name"] == name.upper()), None)
-        if spec is not None and spec["elements"] == 1:
+        if not self._handle.is_array(name):
             return elements[0] if elements else None
         return elements
 

@@ -12,6 +12,7 @@
 
 #include "monte_outputs.hpp"
 #include "openpost/core/nearest_name.hpp"
+#include "openpost/core/text.hpp"
 #include "openpost/core/units.hpp"
 #include "openpost/input/deck_reader.hpp"
 #include "openpost/input/monte_definition.hpp"
@@ -81,11 +82,7 @@ void DeckSession::require_ok() const {
 
 const input::InputSet* DeckSession::group_of(const std::string& name, double event, input::InputId& id) const {
   require_ok();
-  const std::string upper = [&] {
-    std::string s = name;
-    std::ranges::transform(s, s.begin(), [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-    return s;
-  }();
+  const std::string upper = to_upper(name);
   if (const std::optional<input::InputId> found = input::find_input(input::GroupKind::gendat, upper)) {
     id = *found;
     const input::Phase* phase = deck_->find_phase(event);
@@ -122,10 +119,10 @@ std::vector<std::optional<input::Scalar>> DeckSession::get(const std::string& na
   return elements;
 }
 
-bool DeckSession::is_real(const std::string& name) const {
+bool DeckSession::is_array(const std::string& name) const {
   input::InputId id{};
   (void)group_of(name, 1.0, id);
-  return input::input_spec(id).type == input::ValueType::real;
+  return input::input_spec(id).is_array();
 }
 
 TrajectoryRows DeckSession::fly() const {

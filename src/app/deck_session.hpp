@@ -48,7 +48,7 @@ class DeckSession {
   // An input's elements in the deck's units: of the $GENDAT of `event`, or of the $SEARCH or
   // $MONTE group for theirs. std::invalid_argument naming the nearest input when unknown.
   [[nodiscard]] std::vector<std::optional<input::Scalar>> get(const std::string& name, double event) const;
-  [[nodiscard]] bool is_real(const std::string& name) const;
+  [[nodiscard]] bool is_array(const std::string& name) const;  // an input of several elements
 
   // Flies the deck's trajectory (a $SEARCH deck's first guess unless `searched`), in memory.
   [[nodiscard]] TrajectoryRows fly() const;
