@@ -73,16 +73,15 @@ def _deck_text(value: Value | Sequence[Value]) -> str:
 class Deck:
     """An input deck (DECK.md), with the inputs changed from Python."""
 
-    def __init__(self, text: str | bytes, name: str, *, _path: Path | None = None):
+    def __init__(self, text: str | bytes, name: str):
         self._handle = _openpost.DeckHandle(text.encode() if isinstance(text, str) else text, name)
-        self._path = _path
         self._changes: dict[tuple[str, int | None, float | None], str] = {}
 
     @classmethod
     def load(cls, path: str | Path) -> "Deck":
         """Reads the deck file at `path` (its errors are in check(); run() raises them)."""
         path = Path(path)
-        return cls(path.read_bytes(), str(path), _path=path)  # bytes: the check reports what is not UTF-8
+        return cls(path.read_bytes(), str(path))  # bytes: the check reports what is not UTF-8
 
     @classmethod
     def loads(cls, text: str, name: str = "<string>") -> "Deck":
